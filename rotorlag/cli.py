@@ -249,6 +249,12 @@ def cmd_release(args):
           f"{fit['damping_ratio']:.4f}")
     print(f"  linearized (locked): {lin['frequency_hz']:.4f} Hz, zeta "
           f"{lin['damping_ratio']:.4f}")
+    e = data["energy_balance"]
+    d = e["dissipated_j"]
+    print(f"  initial energy {data['potential_energy_j']:.3f} J; dissipated: "
+          f"friction {d['friction']:.3f} J, airloads {d['aerodynamic']:.3f} "
+          f"J, structural damping {d['structural_damping']:.3f} J; balance "
+          f"residual {e['residual_j']:.2g} J")
     print(f"  friction work / initial energy {data['friction_work_ratio']:.3f}"
           f"; {data['simulated_time_s']:.3f} s simulated in "
           f"{data['wall_time_s']:.2f} s")

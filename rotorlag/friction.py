@@ -83,6 +83,18 @@ class NonlinearSpring:
                           + np.maximum(a - hi, 0.0))
         return np.sign(phi) * (self.k_soft * a + extra)
 
+    def energy(self, angle):
+        """Potential ``int_0^phi M dphi`` [J] (even in phi)."""
+        a = np.abs(np.asarray(angle, dtype=float))
+        dk = self.k_stiff - self.k_soft
+        w = self.width
+        beyond = np.maximum(a - self.transition - 0.5 * w, 0.0)
+        extra = 0.5 * beyond**2
+        if w > 0:
+            inside = np.clip(a - self.transition + 0.5 * w, 0.0, w)
+            extra = extra + inside**3 / (6 * w) + 0.5 * w * beyond
+        return 0.5 * self.k_soft * a**2 + dk * extra
+
     def linear_soft(self):
         """The linear spring of the soft regime (ModLinStiff)."""
         return LinearSpring(self.k_soft)
@@ -104,6 +116,9 @@ class LinearSpring:
 
     def torque(self, angle):
         return self.k * np.asarray(angle, dtype=float)
+
+    def energy(self, angle):
+        return 0.5 * self.k * np.asarray(angle, dtype=float)**2
 
 
 @dataclass(frozen=True)

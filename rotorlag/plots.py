@@ -160,7 +160,9 @@ def plot_trim(model, path=None, title=""):
 def plot_release(result, path=None):
     """Release test (Figs. 15, 17, 18, 21): in-plane tip signal, tip
     trajectory (lag vs flap), joint angle with sticking phases shaded and
-    the soft-spring region dashed, friction work over time."""
+    the soft-spring region dashed, and the energy dissipated over time by
+    friction, airloads and structural damping, with the balance's
+    residual."""
     plt = _pyplot()
     has_joint = result.joint_angle is not None
     fig, axes = plt.subplots(2, 2, figsize=(10, 7))
@@ -196,10 +198,18 @@ def plot_release(result, path=None):
     ax.set_xlabel("time [s]")
     ax.set_ylabel("joint angle [deg]")
     ax = axes[1, 1]
-    if has_joint:
-        ax.plot(tj, result.friction_work / max(result.potential_energy,
-                                               1e-12))
+    e0 = max(result.potential_energy, 1e-12)
+    if result.energy:
+        e = result.energy
+        for values, label in ((e["friction"], "friction"),
+                              (-e["aero_perturbation"], "aerodynamic"),
+                              (e["damping"], "structural damping"),
+                              (e["residual"], "residual")):
+            ax.plot(e["time"], values / e0, label=label)
+        ax.legend(fontsize=8)
+    elif has_joint:
+        ax.plot(tj, result.friction_work / e0)
     ax.set_xlabel("time [s]")
-    ax.set_ylabel("friction work / initial energy [-]")
+    ax.set_ylabel("energy dissipated / initial energy [-]")
     fig.tight_layout()
     return _finish(fig, path), axes

@@ -13,7 +13,11 @@ For a configuration, collective and force F:
    inflow frozen at the trim value or dynamic;
 4. identification (:mod:`rotorlag.identification`) of the in-plane tip
    displacement relative to the trim state; friction work of the sliders
-   over the record and its ratio to the energy of step 2.
+   over the record and its ratio to the energy of step 2;
+5. the energy balance of the free motion (:mod:`rotorlag.energy`):
+   kinetic, strain, centrifugal and joint energy, the work of airloads,
+   structural damping and friction, and the residual (the integrator's
+   own dissipation).
 
 The linearized reference is the lag mode about the same trim, with the
 joint locked where there is one (paper Fig. 13 and 16 b).
@@ -31,6 +35,7 @@ import numpy as np
 
 from .aero import AeroSettings
 from .dynamics import DYNAMIC_TOLERANCE, simulate
+from .energy import ENERGIES, WORKS, EnergyBalance
 from .identification import identify
 from .configurations import lag_mode
 from .quasistatic import LAG, run_load_path
@@ -61,6 +66,8 @@ class ReleaseResult:
     wall_time: float
     trim: dict = field(default_factory=dict)
     spring: object = field(default=None, repr=False)
+    energy: dict = field(default_factory=dict, repr=False)
+    energy_balance: dict = field(default_factory=dict)
 
     @property
     def friction_work_ratio(self):
@@ -101,6 +108,7 @@ class ReleaseResult:
             "friction_work_j": (float(self.friction_work[-1])
                                 if self.friction_work is not None else 0.0),
             "potential_energy_j": self.potential_energy,
+            "energy_balance": self.energy_balance,
             "linearized": self.linearized,
             "trajectory_flap_per_lag": self.trajectory_slope(),
             "per_cycle": self.per_cycle(),
@@ -127,6 +135,15 @@ class ReleaseResult:
         if self.joint_angle is not None:
             cols += [self.joint_angle, self.friction_work]
             header += ",joint_angle_rad,friction_work_j"
+        if self.energy:
+            # energies as changes from the release (the centrifugal
+            # potential itself is -2e5 J)
+            for name in ENERGIES:
+                cols.append(self.energy[name] - self.energy[name][0])
+                header += f",{name}_energy_change_j"
+            for name in WORKS + ("residual",):
+                cols.append(self.energy[name])
+                header += f",{name}_work_j"
         np.savetxt(out / "signals.csv", np.column_stack(cols), delimiter=",",
                    header=header, comments="", fmt="%.9g")
         return out
@@ -161,17 +178,21 @@ def release_test(blade, config, collective, force, periods=3.0,
     model = config.model(blade, None, collective, n_elements, aero=aero)
     trim = hover_trim(blade, collective, model=model)
     trim_tip = model.tip_displacement()
+    trim_state = np.array(model.mbs.systemData.GetODE2Coordinates())
     path = run_load_path(model, np.linspace(0.0, force, load_steps + 1))
     energy = float(np.trapezoid(path.force, path.displacement))
     torque = getattr(model.root, "torque", None)
     work0 = float(torque.work.sum()) if torque is not None else 0.0
+    model.set_tip_force([0.0, 0.0, 0.0])
     rows = [(0.0, *(model.tip_displacement() - trim_tip))]
+    balance = EnergyBalance(model, steady_state=trim_state)
+    balance.record(model, 0.0)
 
     def record(model, t):
         if t > rows[-1][0]:
             rows.append((t, *(model.tip_displacement() - trim_tip)))
+            balance.record(model, t)
 
-    model.set_tip_force([0.0, 0.0, 0.0])
     history_start = len(model.root.history) if torque is not None else 0
     # a little more than the periods, so that the last peak is inside
     simulate(model, 1.03 * periods * period, step, spectral_radius,
@@ -195,4 +216,5 @@ def release_test(blade, config, collective, force, periods=3.0,
         time=t, tip=tip, joint_angle=angle, sticking=sticking,
         friction_work=work, identified=identified, linearized=linearized,
         potential_energy=energy, period=period, step=step,
-        wall_time=time.perf_counter() - start, trim=trim_data, spring=spring)
+        wall_time=time.perf_counter() - start, trim=trim_data, spring=spring,
+        energy=balance.arrays(), energy_balance=balance.summary(energy))

@@ -1,0 +1,208 @@
+"""Energy balance of a blade model in the rotating (hub) frame.
+
+In a frame rotating at constant Omega the conserved quantity of the
+undamped, unloaded blade is the Jacobi integral
+
+    E = T + U + V + J
+
+with ``T`` the kinetic energy relative to the hub frame, ``U`` the strain
+energy of the beams, ``V = -1/2 int |Omega x p|^2 dm`` the centrifugal
+potential, and ``J`` the energy stored in the root attachment (joint spring
+and the springs of the Iwan sliders). Coriolis and gyroscopic loads do no
+work. Then
+
+    E(t) - E(0) = W_aero - W_damping - W_friction + residual
+
+``W_aero`` the work of the airloads on the blade, ``W_damping`` the work
+dissipated by the structural damping, ``W_friction`` by the sliders; the
+residual is what the time integrator adds (negative: numerical
+dissipation of generalized-alpha with spectral radius < 1) plus the
+quadrature error of the work integrals (trapezoidal over the steps).
+
+``W_aero`` is split into the work of the steady airloads of a reference
+state (the trim), ``F0 . (q - q(0))``, a reversible exchange with the
+centrifugal and strain energy as the blade swings about its equilibrium,
+and the rest, the work of the airload perturbation (negative: the
+aerodynamic damping).
+
+Each part is computed from the state, not from Exudyn internals:
+
+- ``T`` of each nodal rigid body: ``1/2 m v^2 + v . R (w x chi) + 1/2 w^T J w``
+  (node velocity v, body angular velocity w, first moment chi, inertia J
+  about the node);
+- ``U`` of each beam element from its section forces and moments at the
+  element centre (Exudyn's element is integrated at one point):
+  ``1/2 L (N^T C^-1 N + M^T D^-1 M)``, exact for the diagonal sections;
+- ``V`` of each body: ``-1/2 (m |Om x x|^2 + 2 (Om x x) . (Om x R chi) +
+  W^T J W)``, ``W = R^T Omega``;
+- ``J``: the spring's potential ``int M dphi`` plus ``1/2 k_i (phi - z_i)^2``.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+import exudyn as exu
+
+from .frames import tait_bryan_local_g, tait_bryan_to_matrix
+from .rotating import _apply, _cross
+
+#: Energies (state functions) and works (integrals) of a balance, in the
+#: order of :meth:`EnergyBalance.arrays`.
+ENERGIES = ("kinetic", "strain", "centrifugal", "joint")
+WORKS = ("aero", "damping", "friction", "aero_steady", "aero_perturbation")
+
+
+class EnergyBalance:
+    """Records the energy balance of ``model`` along a time integration:
+    call :meth:`record` after every accepted step (it is a post-step hook)
+    and once before the first step.
+
+    ``steady_state`` (ODE2 coordinates, default the current state) is the
+    reference state of the steady airloads (at rest).
+    """
+
+    def __init__(self, model, steady_state=None):
+        self.model = model
+        mesh = model.mesh
+        self.mass = np.asarray(mesh.mass, float)
+        self.first_moment = np.asarray(mesh.first_moment, float)
+        self.inertia = np.asarray(mesh.inertia, float)
+        self.n = 6 * len(model.nodes)
+        self.compliance = []
+        for beam in model.beams:
+            k = np.diag(model.mbs.GetObjectParameter(
+                beam, "sectionData").stiffnessMatrix)
+            self.compliance.append(1.0 / k)
+        self.lengths = np.asarray(mesh.lengths, float)
+        q, _ = self._state()
+        q0 = q if steady_state is None else np.asarray(steady_state)[:self.n]
+        self.steady_airload = (model.airloads.forces(q0, np.zeros(self.n))
+                               if model.airloads is not None
+                               else np.zeros(self.n))
+        self.rows = []
+
+    def _state(self):
+        data = self.model.mbs.systemData
+        q = np.asarray(data.GetODE2Coordinates())[:self.n]
+        q_t = np.asarray(data.GetODE2Coordinates_t())[:self.n]
+        return q, q_t
+
+    def energies(self):
+        """Kinetic, strain, centrifugal and joint energy [J] now."""
+        model = self.model
+        q, q_t = self._state()
+        nodes, rates = q.reshape(-1, 6), q_t.reshape(-1, 6)
+        angles = model.reference_rotations + nodes[:, 3:]
+        rotation = tait_bryan_to_matrix(angles)
+        omega = _apply(tait_bryan_local_g(angles), rates[:, 3:])
+        v = rates[:, :3]
+        kinetic = np.sum(0.5 * self.mass * np.sum(v * v, 1)
+                         + np.sum(v * _apply(rotation, _cross(
+                             omega, self.first_moment)), 1)
+                         + 0.5 * np.einsum("ni,nij,nj->n", omega,
+                                           self.inertia, omega))
+        shaft = np.array([0.0, 0.0, model.rotor_speed])
+        x = model.reference_positions + nodes[:, :3]
+        om_x = _cross(shaft, x)
+        om_chi = _cross(shaft, _apply(rotation, self.first_moment))
+        w = shaft @ rotation                     # rows: R^T Omega
+        centrifugal = -0.5 * np.sum(
+            self.mass * np.sum(om_x * om_x, 1) + 2 * np.sum(om_x * om_chi, 1)
+            + np.einsum("ni,nij,nj->n", w, self.inertia, w))
+        return {"kinetic": float(kinetic), "strain": self.strain_energy(),
+                "centrifugal": float(centrifugal),
+                "joint": self.joint_energy()}
+
+    def strain_energy(self):
+        """Strain energy of the beam elements [J]."""
+        mbs, out = self.model.mbs, exu.OutputVariableType
+        total = 0.0
+        for beam, c, length in zip(self.model.beams, self.compliance,
+                                   self.lengths):
+            f = mbs.GetObjectOutputBody(beam, out.ForceLocal, [0.0, 0.0, 0.0])
+            m = mbs.GetObjectOutputBody(beam, out.TorqueLocal, [0.0, 0.0, 0.0])
+            total += 0.5 * length * (np.dot(np.square(f), c[:3])
+                                     + np.dot(np.square(m), c[3:]))
+        return float(total)
+
+    def joint_energy(self):
+        """Energy in the joint spring and the slider springs [J]."""
+        root = self.model.root
+        torque = getattr(root, "torque", None)
+        if torque is None:
+            return 0.0
+        angle = root.angle(self.model)
+        energy = float(torque.spring.energy(angle)) \
+            if torque.spring is not None else 0.0
+        if torque.friction is not None:
+            k = np.asarray(torque.friction.k)
+            energy += float(0.5 * np.sum(k * (angle - torque.sliders)**2))
+        return energy
+
+    def powers(self):
+        """Power of the airloads on the blade and power dissipated by the
+        structural damping [W] now."""
+        model = self.model
+        q, q_t = self._state()
+        aero = (float(model.airloads.forces(q, q_t) @ q_t)
+                if model.airloads is not None else 0.0)
+        damping = float(q_t @ model.structural_damping @ q_t)
+        return aero, damping, float(self.steady_airload @ q)
+
+    def friction_work(self):
+        torque = getattr(self.model.root, "torque", None)
+        return float(torque.work.sum()) if torque is not None else 0.0
+
+    def record(self, model=None, t=0.0):
+        e = self.energies()
+        self.rows.append((float(t), *(e[k] for k in ENERGIES), *self.powers(),
+                          self.friction_work()))
+
+    def arrays(self):
+        """Time, energies, works (cumulative from the first record) and the
+        residual, as a dict of arrays."""
+        data = np.array(self.rows)
+        t = data[:, 0]
+        out = {"time": t}
+        for i, name in enumerate(ENERGIES):
+            out[name] = data[:, 1 + i]
+        aero, damping, steady, friction = data[:, 1 + len(ENERGIES):].T
+        for name, p in (("aero", aero), ("damping", damping)):
+            out[name] = np.concatenate(
+                [[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(t))])
+        out["friction"] = friction - friction[0]
+        out["aero_steady"] = steady - steady[0]
+        out["aero_perturbation"] = out["aero"] - out["aero_steady"]
+        total = sum(out[name] for name in ENERGIES)
+        out["total"] = total
+        out["residual"] = (total - total[0] - out["aero"] + out["damping"]
+                           + out["friction"])
+        return out
+
+    def summary(self, reference=None):
+        """Change of each energy and each work over the record [J]; the
+        energy dissipated by friction, structural damping and airloads
+        (minus the perturbation work) and the friction share of it; the
+        residual at the end and its largest magnitude, and as shares of
+        ``reference`` [J] (e.g. the energy put into the initial
+        deflection)."""
+        a = self.arrays()
+        out = {f"{name}_change_j": float(a[name][-1] - a[name][0])
+               for name in ENERGIES}
+        out.update({f"{name}_work_j": float(a[name][-1]) for name in WORKS})
+        out["total_change_j"] = float(a["total"][-1] - a["total"][0])
+        dissipated = {"friction": out["friction_work_j"],
+                      "structural_damping": out["damping_work_j"],
+                      "aerodynamic": -out["aero_perturbation_work_j"]}
+        out["dissipated_j"] = dissipated
+        total = sum(dissipated.values())
+        out["friction_share_of_dissipation"] = (
+            dissipated["friction"] / total if total > 0 else None)
+        out["residual_j"] = float(a["residual"][-1])
+        out["max_abs_residual_j"] = float(np.max(np.abs(a["residual"])))
+        if reference:
+            out["reference_j"] = float(reference)
+            out["residual_share"] = out["residual_j"] / reference
+            out["max_abs_residual_share"] = (out["max_abs_residual_j"]
+                                             / reference)
+        return out

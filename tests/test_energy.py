@@ -1,0 +1,151 @@
+"""The energy balance (rotorlag.energy): each energy against an independent
+expression, conservation of the undamped blade, and the residual of a
+release test."""
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import exudyn as exu
+
+from rotorlag.blade import default_blade
+from rotorlag.configurations import load_configurations
+from rotorlag.dynamics import simulate
+from rotorlag.energy import EnergyBalance
+from rotorlag.friction import LinearSpring, NonlinearSpring
+from rotorlag.model import BladeModel
+from rotorlag.release import release_test
+
+CURRENT = exu.ConfigurationType.Current
+INITIAL = exu.ConfigurationType.Initial
+
+
+@pytest.fixture(scope="module")
+def undamped():
+    blade = default_blade()
+    return blade.replace(damping=dataclasses.replace(blade.damping,
+                                                     ratio=0.0))
+
+
+@pytest.mark.parametrize("spring", [NonlinearSpring(2.8e4, 1.5e6, 0.0105,
+                                                    0.0039),
+                                    NonlinearSpring(2.8e4, 1.5e6, 0.0105),
+                                    LinearSpring(2.8e4)])
+def test_spring_energy_is_the_torque_integral(spring):
+    # dE/dphi = M(phi) (central differences, exact for the piecewise
+    # polynomials up to round-off; the grid steps over the stiffness jumps
+    # of width 0)
+    phi = np.linspace(-0.03, 0.03, 600)
+    h = 1e-8
+    slope = (spring.energy(phi + h) - spring.energy(phi - h)) / (2 * h)
+    assert np.allclose(slope, spring.torque(phi), rtol=1e-6, atol=1e-3)
+    assert spring.energy(0.0) == 0.0
+
+
+def test_strain_energy_is_half_force_times_displacement():
+    # Clapeyron: a linear elastic structure under a load F stores
+    # U = F . d / 2; 1 N at the tip keeps the cantilever linear (1e-5)
+    model = BladeModel(default_blade(), rotor_speed=0.0)
+    model.set_tip_force([0.0, 1.0, 1.0])
+    model.solve_static()
+    d = model.tip_displacement()
+    u = EnergyBalance(model).strain_energy()
+    assert u == pytest.approx(0.5 * (d[1] + d[2]), rel=1e-4)
+
+
+def _set_state(model, q, q_t):
+    for config in (CURRENT, INITIAL):
+        model.mbs.systemData.SetODE2Coordinates(q, configuration=config)
+        model.mbs.systemData.SetODE2Coordinates_t(q_t, configuration=config)
+
+
+def test_kinetic_energy_against_exudyn_mass_matrix():
+    # T = 1/2 q_t^T M(q) q_t with Exudyn's own mass matrix of the rigid
+    # bodies, at a bent and twisted state with random velocities
+    model = BladeModel(default_blade(), collective=math.radians(10))
+    model.solve_static()
+    rng = np.random.default_rng(1)
+    n = 6 * len(model.nodes)
+    q = np.array(model.mbs.systemData.GetODE2Coordinates())
+    q[:n] += 0.05 * rng.standard_normal(n)
+    q_t = np.zeros_like(q)
+    q_t[:n] = rng.standard_normal(n)
+    _set_state(model, q, q_t)
+    mass = model.jacobians()[0]
+    expected = 0.5 * q_t[:n] @ mass @ q_t[:n]
+    assert EnergyBalance(model).energies()["kinetic"] == pytest.approx(
+        expected, rel=1e-10)
+
+
+def test_centrifugal_potential_gradient_is_the_rotating_frame_force():
+    # -dV/dq equals the generalized rotating-frame force at rest (the
+    # constant centrifugal force and stiffness plus the rotation-dependent
+    # user-function part), by central differences at a perturbed state
+    model = BladeModel(default_blade(), collective=math.radians(10))
+    model.solve_static()
+    n = 6 * len(model.nodes)
+    rng = np.random.default_rng(2)
+    q0 = np.array(model.mbs.systemData.GetODE2Coordinates())
+    q0[:n] += 0.05 * rng.standard_normal(n)
+    stiffness, _, force = model._rotating_frame_matrices(model.rotor_speed)
+    expected = (force - stiffness @ q0[:n]
+                + model.rotating_loads.forces(q0[:n], np.zeros(n)))
+    balance = EnergyBalance(model)
+    h = 1e-6
+    gradient = np.zeros(n)
+    for j in range(n):
+        values = []
+        for sign in (1, -1):
+            q = q0.copy()
+            q[j] += sign * h
+            _set_state(model, q, np.zeros_like(q))
+            values.append(balance.energies()["centrifugal"])
+        gradient[j] = (values[0] - values[1]) / (2 * h)
+    # differences of V ~ 2e5 J: round-off 1e-10 * 2e5 / 1e-6 ~ 0.02 N
+    assert np.allclose(-gradient, expected, rtol=1e-5, atol=0.1)
+
+
+@pytest.mark.parametrize("name", ["Lin", "ModNoFrict", "Mod"])
+def test_undamped_blade_conserves_the_jacobi_integral(undamped, name):
+    # No airloads, no structural damping, spectral radius 1 (no numerical
+    # dissipation): the energy lost is the friction work only; residual
+    # measured 7e-6 (Lin) and 9e-5 (Mod, ModNoFrict) of the largest kinetic
+    # energy at 300 steps a lag period; bound 1e-3
+    model = load_configurations()[name].model(undamped, None,
+                                              math.radians(10), 9)
+    model.solve_static()
+    model.set_tip_force([0.0, 300.0, 0.0])
+    model.solve_static()
+    model.set_tip_force([0.0, 0.0, 0.0])
+    balance = EnergyBalance(model)
+    balance.record()
+    model.post_step_hooks.append(balance.record)
+    simulate(model, 0.5, 0.25 / 300, spectral_radius=1.0, tolerance=1e-8)
+    a = balance.arrays()
+    assert a["kinetic"].max() > 1.0                     # it moved
+    assert np.max(np.abs(a["residual"])) < 1e-3 * a["kinetic"].max()
+    if name == "Mod":
+        assert a["friction"][-1] > 0.1 * a["kinetic"].max()
+    else:
+        assert a["friction"][-1] == 0.0
+
+
+def test_release_energy_residual_is_small_and_second_order():
+    # With airloads, structural damping, friction and spectral radius 0.9
+    # the residual is the integrator's dissipation plus the trapezoidal
+    # error of the work integrals: measured 0.08 % of the initial energy
+    # at 200 steps a period (Mod 14 deg, 150 N), falling ~4x per halving
+    config = load_configurations()["Mod"]
+    runs = [release_test(default_blade(), config, math.radians(14), 150.0,
+                         periods=1.5, steps_per_period=n) for n in (100, 200)]
+    coarse, fine = (r.energy_balance for r in runs)
+    assert abs(fine["residual_share"]) < 0.005
+    assert abs(fine["residual_j"]) < abs(coarse["residual_j"]) / 2.5
+    d = fine["dissipated_j"]
+    assert d["friction"] > 0 and d["structural_damping"] > 0
+    assert d["aerodynamic"] > 0                          # lag damping
+    assert 0 < fine["friction_share_of_dissipation"] < 1
+    # the balance's friction work is the one the release test reports
+    assert d["friction"] == pytest.approx(runs[1].friction_work[-1],
+                                          rel=1e-9)
