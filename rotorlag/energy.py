@@ -68,11 +68,10 @@ class EnergyBalance:
         self.first_moment = np.asarray(mesh.first_moment, float)
         self.inertia = np.asarray(mesh.inertia, float)
         self.n = 6 * len(model.nodes)
-        self.compliance = []
-        for beam in model.beams:
-            k = np.diag(model.mbs.GetObjectParameter(
-                beam, "sectionData").stiffnessMatrix)
-            self.compliance.append(1.0 / k)
+        self.reference_positions = model.reference_positions
+        self.reference_rotations = model.reference_rotations
+        self.compliance = np.array([1.0 / np.diag(model.mbs.GetObjectParameter(
+            beam, "sectionData").stiffnessMatrix) for beam in model.beams])
         self.lengths = np.asarray(mesh.lengths, float)
         q, _ = self._state()
         q0 = q if steady_state is None else np.asarray(steady_state)[:self.n]
@@ -92,23 +91,23 @@ class EnergyBalance:
         model = self.model
         q, q_t = self._state()
         nodes, rates = q.reshape(-1, 6), q_t.reshape(-1, 6)
-        angles = model.reference_rotations + nodes[:, 3:]
+        angles = self.reference_rotations + nodes[:, 3:]
         rotation = tait_bryan_to_matrix(angles)
         omega = _apply(tait_bryan_local_g(angles), rates[:, 3:])
         v = rates[:, :3]
         kinetic = np.sum(0.5 * self.mass * np.sum(v * v, 1)
                          + np.sum(v * _apply(rotation, _cross(
                              omega, self.first_moment)), 1)
-                         + 0.5 * np.einsum("ni,nij,nj->n", omega,
-                                           self.inertia, omega))
+                         + 0.5 * np.sum(omega * _apply(self.inertia, omega),
+                                        1))
         shaft = np.array([0.0, 0.0, model.rotor_speed])
-        x = model.reference_positions + nodes[:, :3]
+        x = self.reference_positions + nodes[:, :3]
         om_x = _cross(shaft, x)
         om_chi = _cross(shaft, _apply(rotation, self.first_moment))
         w = shaft @ rotation                     # rows: R^T Omega
         centrifugal = -0.5 * np.sum(
             self.mass * np.sum(om_x * om_x, 1) + 2 * np.sum(om_x * om_chi, 1)
-            + np.einsum("ni,nij,nj->n", w, self.inertia, w))
+            + np.sum(w * _apply(self.inertia, w), 1))
         return {"kinetic": float(kinetic), "strain": self.strain_energy(),
                 "centrifugal": float(centrifugal),
                 "joint": self.joint_energy()}
@@ -116,14 +115,12 @@ class EnergyBalance:
     def strain_energy(self):
         """Strain energy of the beam elements [J]."""
         mbs, out = self.model.mbs, exu.OutputVariableType
-        total = 0.0
-        for beam, c, length in zip(self.model.beams, self.compliance,
-                                   self.lengths):
-            f = mbs.GetObjectOutputBody(beam, out.ForceLocal, [0.0, 0.0, 0.0])
-            m = mbs.GetObjectOutputBody(beam, out.TorqueLocal, [0.0, 0.0, 0.0])
-            total += 0.5 * length * (np.dot(np.square(f), c[:3])
-                                     + np.dot(np.square(m), c[3:]))
-        return float(total)
+        loads = np.array([
+            [*mbs.GetObjectOutputBody(beam, out.ForceLocal, [0.0, 0.0, 0.0]),
+             *mbs.GetObjectOutputBody(beam, out.TorqueLocal, [0.0, 0.0, 0.0])]
+            for beam in self.model.beams])
+        return float(0.5 * self.lengths @ np.sum(loads**2 * self.compliance,
+                                                  axis=1))
 
     def joint_energy(self):
         """Energy in the joint spring and the slider springs [J]."""
@@ -144,7 +141,7 @@ class EnergyBalance:
         structural damping [W] now."""
         model = self.model
         q, q_t = self._state()
-        aero = (float(model.airloads.forces(q, q_t) @ q_t)
+        aero = (float(model.airloads.forces_at(q, q_t) @ q_t)
                 if model.airloads is not None else 0.0)
         damping = float(q_t @ model.structural_damping @ q_t)
         return aero, damping, float(self.steady_airload @ q)

@@ -45,28 +45,33 @@ class AeroLoads(BatchedLoads):
         self.inflow = 0.0
         self.lift_factor = np.ones(len(self.xi))
         n, k = len(self.reference_positions), len(self.xi)
-        self.weight_a = np.zeros((n, k))
-        self.weight_b = np.zeros((n, k))
-        self.weight_a[self.node_a, np.arange(k)] = 1 - self.xi[:, 0]
-        self.weight_b[self.node_b, np.arange(k)] = self.xi[:, 0]
+        # segment state = interpolation @ node state; its transpose
+        # distributes segment loads to the nodes
+        self.interpolation = np.zeros((k, n))
+        np.add.at(self.interpolation, (np.arange(k), self.node_a),
+                  1 - self.xi[:, 0])
+        np.add.at(self.interpolation, (np.arange(k), self.node_b),
+                  self.xi[:, 0])
+        self.distribution = self.interpolation.T.copy()
+        self.segment_reference_positions = (self.interpolation
+                                            @ self.reference_positions)
+        self.segment_reference_rotations = (self.interpolation
+                                            @ self.reference_rotations)
         self.calls = 0
 
     def kinematics(self, q, q_t):
         """Segment position, velocity (hub frame) and chord-frame rotation
         for node states of shape (..., 6n)."""
         shape = q.shape[:-1]
-        q = q.reshape(shape + (-1, 6))
-        q_t = q_t.reshape(shape + (-1, 6))
-        x = self.reference_positions + q[..., :3]
-        angles = self.reference_rotations + q[..., 3:]
-        a, b, xi = self.node_a, self.node_b, self.xi
-        seg_angles = (1 - xi) * angles[..., a, :] + xi * angles[..., b, :]
-        seg_rates = (1 - xi) * q_t[..., a, 3:] + xi * q_t[..., b, 3:]
+        node = np.concatenate([q.reshape(shape + (-1, 6)),
+                               q_t.reshape(shape + (-1, 6))], -1)
+        seg = self.interpolation @ node
+        seg_angles = self.segment_reference_rotations + seg[..., 3:6]
         rotation = tait_bryan_to_matrix(seg_angles)
-        omega = (tait_bryan_local_g(seg_angles) @ seg_rates[..., None])[..., 0]
+        omega = (tait_bryan_local_g(seg_angles) @ seg[..., 9:, None])[..., 0]
         arm = (rotation @ self.offset[..., None])[..., 0]
-        position = (1 - xi) * x[..., a, :] + xi * x[..., b, :] + arm
-        velocity = ((1 - xi) * q_t[..., a, :3] + xi * q_t[..., b, :3]
+        position = self.segment_reference_positions + seg[..., :3] + arm
+        velocity = (seg[..., 6:9]
                     + (rotation @ _cross(omega, self.offset)[..., None])[..., 0])
         return position, velocity, arm, rotation @ self.chord_rotation
 
@@ -89,8 +94,8 @@ class AeroLoads(BatchedLoads):
     def forces(self, q, q_t):
         shape = q.shape[:-1]
         force, moment, _ = self.segment_loads(q, q_t)
-        f_nodes = self.weight_a @ force + self.weight_b @ force
-        m_nodes = self.weight_a @ moment + self.weight_b @ moment
+        f_nodes = self.distribution @ force
+        m_nodes = self.distribution @ moment
         angles = self.reference_rotations + q.reshape(shape + (-1, 6))[..., 3:]
         rt = np.swapaxes(tait_bryan_to_matrix(angles), -1, -2)
         gt = np.swapaxes(tait_bryan_local_g(angles), -1, -2)

@@ -29,7 +29,19 @@ class BatchedLoads:
 
     def __call__(self, mbs, t, itemNumber, q, q_t):
         self.calls += 1
-        return self.forces(np.asarray(q, float), np.asarray(q_t, float))
+        q, q_t = np.asarray(q, float), np.asarray(q_t, float)
+        f = self.forces(q, q_t)
+        self.last = (q, q_t, f)     # Newton's last call: the accepted state
+        return f
+
+    def forces_at(self, q, q_t):
+        """The forces at ``q, q_t``, from the last call when it was there
+        (the converged state of a step, read by post-step functions)."""
+        last = getattr(self, "last", None)
+        if (last is not None and np.array_equal(last[0], q)
+                and np.array_equal(last[1], q_t)):
+            return last[2]
+        return self.forces(q, q_t)
 
     def _perturbations(self, n):
         """Perturbation patterns (m, n) and, for each, the coordinates
