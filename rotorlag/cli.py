@@ -333,6 +333,102 @@ def cmd_calibrate(args):
     return 0
 
 
+def _study_values(text, option, unit):
+    from .study import StudyError, parse_values
+    try:
+        return parse_values(text, option, unit)
+    except StudyError as err:
+        raise UsageError(str(err)) from None
+
+
+def cmd_study(args):
+    import os
+    import time
+    from pathlib import Path
+    from .configurations import (NAMES, default_configurations_path,
+                                 load_configurations)
+    from .study import StudyError, StudyInterrupted, point_name, run_study
+    configs_file = args.configs
+    available = load_configurations(configs_file)
+    where = configs_file or default_configurations_path()
+    if configs_file is not None and not Path(configs_file).exists() and \
+            all(c in available for c in configs_file.split(",")):
+        raise UsageError(f"--configs '{configs_file}' is the configurations "
+                         f"TOML file, as in the other commands; choose "
+                         f"configurations with --config {configs_file}")
+    names = list(NAMES) if args.config is None else \
+        [c.strip() for c in args.config.split(",")]
+    for name in names:
+        if name not in available:
+            raise UsageError(f"--config '{args.config}': no configuration "
+                             f"'{name}' in {where} (have: "
+                             f"{', '.join(available)})")
+    collectives = forces = None
+    if args.collective is not None:
+        collectives = _study_values(args.collective, "--collective", "deg")
+        bad = [c for c in collectives if not -45 <= c <= 45]
+        if bad:
+            raise UsageError(f"--collective '{args.collective}': {bad[0]:g} "
+                             f"is not within +-45 deg")
+    if args.force is not None:
+        forces = _study_values(args.force, "--force", "N")
+        if any(f <= 0 for f in forces):
+            raise UsageError(f"--force '{args.force}': tip forces [N] must "
+                             f"be positive")
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers {args.workers}: at least 1")
+    if args.steps_per_period is not None and args.steps_per_period < 10:
+        raise UsageError(f"--steps-per-period {args.steps_per_period}: at "
+                         f"least 10")
+    if args.periods is not None and args.periods < 1.2:
+        raise UsageError(f"--periods {args.periods}: at least 1.2 lag "
+                         f"periods are needed (two peaks)")
+    if args.elements < 1:
+        raise UsageError(f"--elements {args.elements}: at least 1")
+    workers = args.workers or os.cpu_count() or 1
+    start = time.perf_counter()
+    try:
+        records = run_study(
+            args.out, names, collectives, forces, workers=workers,
+            scheduler=args.scheduler, blade=args.blade,
+            configurations_file=configs_file,
+            steps_per_period=args.steps_per_period, periods=args.periods,
+            n_elements=args.elements, quick=args.quick,
+            progress=not args.no_progress, restart=args.restart)
+    except StudyError as err:
+        raise UsageError(str(err)) from None
+    except StudyInterrupted as err:
+        print(f"rotorlag: {err}", file=sys.stderr)
+        return 130
+    except KeyboardInterrupt:
+        print(f"rotorlag: interrupted before any point ran; rerun the same "
+              f"command to resume (nothing of {args.out} is lost)",
+              file=sys.stderr)
+        return 130
+    wall = time.perf_counter() - start
+    failed = records.failed
+    runner = (f"Dask scheduler {args.scheduler}" if args.scheduler else
+              "in-process" if workers == 1 else f"{workers} local processes")
+    s = records.settings
+    factors = "".join(f", {k} root lag factor {v:.4f}"
+                      for k, v in s["root_lag_factors"].items())
+    print(f"study {args.out}: {len(records)} points ({records.computed} run "
+          f"now on {runner}, {records.reused} kept from an earlier run) in "
+          f"{wall:.1f} s; {s['steps_per_period']} steps a period, "
+          f"{s['periods']:g} periods{factors}"
+          + (" (--quick grid)" if args.quick else ""))
+    print(f"  ok {len(records) - len(failed)}, failed {len(failed)}")
+    for rec in failed:
+        inp = rec["inputs"]
+        name = point_name(inp["config"], inp["collective_deg"], inp["force_n"])
+        print(f"  FAILED {name}: {(rec['error'] or '').splitlines()[0]} "
+              f"({Path(args.out) / 'points' / (name + '.json')})")
+    if failed:
+        print("  rerun the same command to retry the failed points")
+    print(f"  summary: {Path(args.out) / 'summary.csv'}")
+    return 1 if failed else 0
+
+
 def _model_arguments(p, default_blade, config=None, config_help=None):
     """--blade, --config, --configs and --elements, shared by commands."""
     p.add_argument("--blade", default=default_blade,
@@ -453,6 +549,46 @@ def build_parser():
                    help="friction lever arm [m] for mu")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_calibrate)
+
+    p = sub.add_parser("study", help="release tests of configurations over "
+                                     "collectives and forces, in parallel, "
+                                     "resumable (docs/study.md)")
+    p.add_argument("--blade", default=default,
+                   help="blade TOML or structural CSV (default: the shipped "
+                        "Bo105-class blade)")
+    p.add_argument("--config", metavar="NAMES",
+                   help="configuration names, comma-separated (default "
+                        "Lin,Lin2,Mod,ModNoFrict,ModLinStiff)")
+    p.add_argument("--configs", "--configs-file", dest="configs",
+                   metavar="FILE",
+                   help="configurations TOML (default: the shipped one)")
+    p.add_argument("--collective", metavar="LIST|START:STOP:STEP",
+                   help="collectives [deg] (default 8:20:1, stop included)")
+    p.add_argument("--force", metavar="LIST",
+                   help="in-plane tip forces [N] (default 150,1000)")
+    p.add_argument("--out", default="study", metavar="DIR",
+                   help="output directory (default study/)")
+    p.add_argument("--workers", type=int, default=None,
+                   help="local worker processes (default: the CPU count; 1 "
+                        "runs in this process)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help="run on a Dask cluster, e.g. tcp://host:8786 "
+                        "(pip install rotorlag[dask])")
+    p.add_argument("--quick", action="store_true",
+                   help="reduced grid: collective 8,14,20, 100 steps a "
+                        "period (about a minute on 2 cores)")
+    p.add_argument("--steps-per-period", type=int, default=None,
+                   help="time steps per lag period (default 200, --quick "
+                        "100)")
+    p.add_argument("--periods", type=float, default=None,
+                   help="record length in lag periods (default 3)")
+    p.add_argument("--elements", type=int, default=9,
+                   help="flexible beam elements (default 9)")
+    p.add_argument("--restart", action="store_true",
+                   help="discard the points of an earlier study in DIR")
+    p.add_argument("--no-progress", action="store_true",
+                   help="no progress bar or per-point lines")
+    p.set_defaults(func=cmd_study)
     return parser
 
 
