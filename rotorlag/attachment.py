@@ -99,11 +99,13 @@ class JointRoot:
     ``pivot_offset`` [m] puts the joint axis ahead of the blade's reference
     axis along the chord (toward the leading edge): the centrifugal force N
     along the blade then has the lead moment ``N pivot_offset`` about the
-    joint, a built-in lead of the attachment.
+    joint, a built-in lead of the attachment. A locked joint is held at
+    ``lock_angle`` [rad] (e.g. the angle of a frictionless trim: paper
+    Fig. 16 b, Table 1).
     """
 
     def __init__(self, attachment, pivot, root_end, n_root=4,
-                 pivot_offset=0.0):
+                 pivot_offset=0.0, lock_angle=0.0):
         if not root_end > pivot:
             raise FrictionParameterError(
                 f"root_end = {root_end} m must lie outboard of the pivot "
@@ -115,6 +117,7 @@ class JointRoot:
         self.root_end = float(root_end)
         self.n_root = int(n_root)
         self.pivot_offset = float(pivot_offset)
+        self.lock_angle = float(lock_angle)
         self.torque = None
         self.history = []
 
@@ -143,8 +146,10 @@ class JointRoot:
             bodyNumber=model.bodies[0], localPosition=list(offset)))
         att = self.attachment
         if att.locked:
+            c, s = np.cos(self.lock_angle), np.sin(self.lock_angle)
             return mbs.AddObject(ObjectJointGeneric(
                 markerNumbers=[marker_ground, marker_node],
+                rotationMarker0=[[c, -s, 0], [s, c, 0], [0, 0, 1]],
                 constrainedAxes=[1] * 6))
         joint = mbs.AddObject(ObjectJointRevoluteZ(
             markerNumbers=[marker_ground, marker_node]))
@@ -167,7 +172,7 @@ class JointRoot:
     def angle(self, model, configuration=exu.ConfigurationType.Current):
         """Joint angle [rad] (lead positive about the section normal)."""
         if self.torque is None:
-            return 0.0
+            return self.lock_angle if self.attachment.locked else 0.0
         return float(model.mbs.GetObjectOutput(
             self.connector, exu.OutputVariableType.Rotation,
             configuration=configuration))

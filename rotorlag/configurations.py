@@ -93,12 +93,12 @@ class Configuration:
         """The same configuration with friction removed (sliding tangent)."""
         return dataclasses.replace(self, friction=False)
 
-    def root_strategy(self):
+    def root_strategy(self, lock_angle=0.0):
         if not self.has_joint:
             breakpoints = () if self.rom is None else (self.rom.root_end,)
             return ClampedRoot(breakpoints)
         return JointRoot(self.attachment(), self.rom.pivot, self.rom.root_end,
-                         self.rom.n_root, self.rom.pivot_offset)
+                         self.rom.n_root, self.rom.pivot_offset, lock_angle)
 
     def prepare_blade(self, blade, factor=None):
         """The blade of this configuration (Lin2: softened root in lag)."""
@@ -114,27 +114,31 @@ class Configuration:
             edge_stiffness=table.edge_stiffness * scale))
 
     def model(self, blade, rotor_speed=None, collective=0.0, n_elements=9,
-              factor=None, load_radius=None, aero=None):
-        """Assembled :class:`BladeModel` of this configuration."""
+              factor=None, load_radius=None, aero=None, lock_angle=0.0):
+        """Assembled :class:`BladeModel` of this configuration
+        (``lock_angle`` [rad]: the angle a locked joint is held at)."""
         return BladeModel(self.prepare_blade(blade, factor), rotor_speed,
-                          collective, n_elements, self.root_strategy(),
+                          collective, n_elements,
+                          self.root_strategy(lock_angle),
                           load_radius=load_radius, aero=aero)
 
 
 _LIN2_CACHE = {}
 
 
-def lag_mode(config, blade, collective, n_elements=9, factor=None):
+def lag_mode(config, blade, collective, n_elements=9, factor=None,
+             lock_angle=0.0):
     """The lag mode of ``config`` linearized about its hover trim (airloads,
     when the blade has an aero table) or the static equilibrium in vacuo:
     ``frequency_hz``, ``damping_ratio`` and ``tip_flap_per_lag`` (tip flap
-    of the mode at unit tip lag)."""
+    of the mode at unit tip lag). ``lock_angle`` [rad]: the angle of a
+    locked joint."""
     from .aero import AeroSettings
     from .modal import modal_analysis
     from .trim import hover_trim
     aero = AeroSettings() if blade.aero is not None else None
     model = config.model(blade, None, collective, n_elements, factor=factor,
-                         aero=aero)
+                         aero=aero, lock_angle=lock_angle)
     if aero is not None:
         hover_trim(blade, collective, model=model)
     res = modal_analysis(blade, model=model)

@@ -20,7 +20,8 @@ For a configuration, collective and force F:
    own dissipation).
 
 The linearized reference is the lag mode about the same trim, with the
-joint locked where there is one (paper Fig. 13 and 16 b).
+joint locked at its trim angle where there is one (paper Fig. 13 and
+16 b).
 """
 from __future__ import annotations
 
@@ -169,14 +170,16 @@ def release_test(blade, config, collective, force, periods=3.0,
                          f"least 1.2 lag periods (two peaks)")
     aero = AeroSettings(dynamic_inflow=dynamic_inflow)
     start = time.perf_counter()
-    # the reference: the joint locked where there is one
-    locked = dataclasses.replace(config, root="locked") \
-        if config.has_joint else config
-    linearized = lag_mode(locked, blade, collective, n_elements)
-    period = 1.0 / linearized["frequency_hz"]
-    step = period / steps_per_period if step is None else step
     model = config.model(blade, None, collective, n_elements, aero=aero)
     trim = hover_trim(blade, collective, model=model)
+    # the reference: the joint locked at its trim angle where there is one
+    locked = dataclasses.replace(config, root="locked") \
+        if config.has_joint else config
+    linearized = lag_mode(locked, blade, collective, n_elements,
+                          lock_angle=model.root.angle(model)
+                          if config.has_joint else 0.0)
+    period = 1.0 / linearized["frequency_hz"]
+    step = period / steps_per_period if step is None else step
     trim_tip = model.tip_displacement()
     trim_state = np.array(model.mbs.systemData.GetODE2Coordinates())
     path = run_load_path(model, np.linspace(0.0, force, load_steps + 1))

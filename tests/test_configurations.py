@@ -2,6 +2,8 @@
 import math
 import textwrap
 
+import numpy as np
+
 import pytest
 
 from rotorlag.blade import BladeDataError, default_blade
@@ -133,3 +135,29 @@ def test_trimmed_sweep_angle_against_table_1():
     assert sweep[20] == pytest.approx(-0.5152, abs=0.02)
     assert sweep[14] == pytest.approx(0.0456, abs=0.1)
     assert sweep[12] > 0 > sweep[15]
+
+
+def test_joint_locked_at_the_trim_angle_keeps_the_trim_state():
+    # paper Fig. 16 b: the joint locked after the frictionless trim. Locked
+    # at ModNoFrict's trim angle, the locked model's trim is the same state
+    # (the lock carries the spring torque); locked at zero it is not
+    from rotorlag.aero import AeroSettings
+    from rotorlag.trim import hover_trim
+    blade, configs = default_blade(), load_configurations()
+    collective = math.radians(8)
+    free = configs["ModNoFrict"].model(blade, None, collective,
+                                       aero=AeroSettings())
+    hover_trim(blade, collective, model=free)
+    angle = free.root.angle(free)
+    assert math.degrees(angle) == pytest.approx(0.509, abs=0.02)
+    tips = []
+    for lock in (angle, 0.0):
+        locked = configs["ModLocked"].model(blade, None, collective,
+                                            aero=AeroSettings(),
+                                            lock_angle=lock)
+        hover_trim(blade, collective, model=locked)
+        assert locked.root.angle(locked) == lock
+        tips.append(locked.tip_displacement())
+    assert np.allclose(tips[0], free.tip_displacement(), atol=1e-7)
+    # 0.5 deg of sweep at the pivot moves the tip ~4 cm in lag
+    assert abs(tips[1][1] - tips[0][1]) > 0.02
