@@ -69,18 +69,31 @@ class ReleaseResult:
     spring: object = field(default=None, repr=False)
     energy: dict = field(default_factory=dict, repr=False)
     energy_balance: dict = field(default_factory=dict)
+    window: float = math.inf         # end of the identification window [s]
+
+    def _friction_ratio(self, until):
+        if self.friction_work is None or self.potential_energy <= 0:
+            return 0.0
+        e = self.energy
+        work = e["friction"][e["time"] <= until][-1]
+        return float(work / self.potential_energy)
 
     @property
     def friction_work_ratio(self):
-        """Friction work over the record / energy of the deflected state."""
-        if self.friction_work is None or self.potential_energy <= 0:
-            return 0.0
-        return float(self.friction_work[-1] / self.potential_energy)
+        """Friction work over the identification window / energy of the
+        deflected state (paper Fig. 21)."""
+        return self._friction_ratio(self.window)
+
+    @property
+    def friction_work_ratio_decay(self):
+        """The same over the whole record (until decay, when the record
+        was continued with ``decay_periods``)."""
+        return self._friction_ratio(math.inf)
 
     def per_cycle(self):
         """Amplitude-dependent decay, one row per cycle: amplitude of the
         in-plane tip motion [m], frequency [Hz], damping ratio (about the
-        fitted equilibrium; use a longer record, ``periods``, for a
+        fitted equilibrium; continue the record, ``decay_periods``, for a
         backbone)."""
         from .identification import per_cycle_decrement
         y = self.tip[:, 1] - self.identified["fit"]["offset"]
@@ -106,6 +119,7 @@ class ReleaseResult:
             "fit": self.identified["fit"],
             "matrix_pencil": self.identified["matrix_pencil"],
             "friction_work_ratio": self.friction_work_ratio,
+            "friction_work_ratio_decay": self.friction_work_ratio_decay,
             "friction_work_j": (float(self.friction_work[-1])
                                 if self.friction_work is not None else 0.0),
             "potential_energy_j": self.potential_energy,
@@ -157,17 +171,24 @@ class ReleaseResult:
 def release_test(blade, config, collective, force, periods=3.0,
                  step=None, n_elements=9, dynamic_inflow=False,
                  load_steps=10, tolerance=DYNAMIC_TOLERANCE,
-                 spectral_radius=0.9, steps_per_period=STEPS_PER_PERIOD):
+                 spectral_radius=0.9, steps_per_period=STEPS_PER_PERIOD,
+                 decay_periods=None):
     """Run the release test; returns a :class:`ReleaseResult`.
 
     ``collective`` [rad], ``force`` [N] (in-plane, lead), ``periods`` the
-    record length in linearized lag periods, ``step`` [s] (default the
+    identification window in linearized lag periods; ``decay_periods``
+    (optional, more than ``periods``) continues the record until decay
+    for the friction work ratio until decay (``friction_work_ratio_decay``)
+    and the energy balance; ``step`` [s] (default the
     period / ``steps_per_period``), ``tolerance`` the Newton relative
     tolerance and ``spectral_radius`` of generalized-alpha.
     """
     if periods < 1.2:
         raise ValueError(f"periods = {periods}: the identification needs at "
                          f"least 1.2 lag periods (two peaks)")
+    if decay_periods is not None and not decay_periods > periods:
+        raise ValueError(f"decay_periods = {decay_periods} must exceed "
+                         f"periods = {periods}")
     aero = AeroSettings(dynamic_inflow=dynamic_inflow)
     start = time.perf_counter()
     model = config.model(blade, None, collective, n_elements, aero=aero)
@@ -198,7 +219,9 @@ def release_test(blade, config, collective, force, periods=3.0,
 
     history_start = len(model.root.history) if torque is not None else 0
     # a little more than the periods, so that the last peak is inside
-    simulate(model, 1.03 * periods * period, step, spectral_radius,
+    window = 1.03 * periods * period
+    simulate(model, window if decay_periods is None
+             else decay_periods * period, step, spectral_radius,
              tolerance, record=record)
     data = np.array(rows)
     t, tip = data[:, 0], data[:, 1:]
@@ -210,7 +233,8 @@ def release_test(blade, config, collective, force, periods=3.0,
         work = np.array([r[4].sum() for r in rec]) - work0
     # about the equilibrium the fit finds: with friction the motion settles
     # about another state than the trim (the sliders hold it)
-    identified = identify(t, tip[:, 1], from_rest=True)
+    inside = t <= window + 0.5 * step
+    identified = identify(t[inside], tip[inside, 1], from_rest=True)
     trim_data = trim.to_dict()
     trim_data["rotor_speed_rad_s"] = model.rotor_speed
     spring = model.root.attachment.spring if torque is not None else None
@@ -220,4 +244,5 @@ def release_test(blade, config, collective, force, periods=3.0,
         friction_work=work, identified=identified, linearized=linearized,
         potential_energy=energy, period=period, step=step,
         wall_time=time.perf_counter() - start, trim=trim_data, spring=spring,
-        energy=balance.arrays(), energy_balance=balance.summary(energy))
+        energy=balance.arrays(), energy_balance=balance.summary(energy),
+        window=float(t[inside][-1]))

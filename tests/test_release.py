@@ -55,3 +55,24 @@ def test_every_configuration_runs(blade, name, tmp_path):
         assert d["friction_work_ratio"] == 0
     r.save(tmp_path)
     assert (tmp_path / "release.json").exists()
+
+
+def test_record_continued_until_decay(blade):
+    # decay_periods continues the record after the identification window:
+    # the identified values are those of the window alone (the same steps),
+    # the friction work ratio until decay is at least the window's, and the
+    # energy balance closes over the long record too
+    config = load_configurations()["Mod"]
+    args = (blade, config, math.radians(10), 150.0)
+    short = release_test(*args, periods=2.0, steps_per_period=100)
+    long = release_test(*args, periods=2.0, steps_per_period=100,
+                        decay_periods=6.0)
+    assert long.time[-1] > 2.5 * short.time[-1]
+    assert long.identified["fit"]["frequency_hz"] == pytest.approx(
+        short.identified["fit"]["frequency_hz"], rel=1e-9)
+    assert long.friction_work_ratio == pytest.approx(
+        short.friction_work_ratio, rel=1e-9)
+    assert long.friction_work_ratio_decay >= long.friction_work_ratio > 0
+    assert abs(long.energy_balance["residual_share"]) < 0.01
+    with pytest.raises(ValueError, match="decay_periods"):
+        release_test(*args, periods=3.0, decay_periods=2.0)
