@@ -138,18 +138,19 @@ class JointRoot:
         ground = mbs.AddObject(ObjectGround(referencePosition=[0, 0, 0]))
         frame = model.section_frame(0)
         offset = np.array([0.0, self.pivot_offset, 0.0])
+        att = self.attachment
+        c, s = np.cos(self.lock_angle), np.sin(self.lock_angle)
+        held = frame @ np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) \
+            if att.locked else frame
         marker_ground = mbs.AddMarker(MarkerBodyRigid(
             bodyNumber=ground, localHT=exu.HT(
-                rotation=frame,
+                rotation=held,
                 translation=model.reference_positions[0] + frame @ offset)))
         marker_node = mbs.AddMarker(MarkerBodyRigid(
             bodyNumber=model.bodies[0], localPosition=list(offset)))
-        att = self.attachment
         if att.locked:
-            c, s = np.cos(self.lock_angle), np.sin(self.lock_angle)
             return mbs.AddObject(ObjectJointGeneric(
                 markerNumbers=[marker_ground, marker_node],
-                rotationMarker0=[[c, -s, 0], [s, c, 0], [0, 0, 1]],
                 constrainedAxes=[1] * 6))
         joint = mbs.AddObject(ObjectJointRevoluteZ(
             markerNumbers=[marker_ground, marker_node]))

@@ -1,4 +1,5 @@
 """Case scripts and notebooks run (fast settings), so they never rot."""
+import csv
 import json
 import runpy
 import sys
@@ -31,6 +32,32 @@ def test_case_lin_validation(tmp_path, monkeypatch):
     # fit within 1 % of the linearized lag frequency (the validation)
     assert np.allclose(table[:, 3], table[:, 1], rtol=0.01)
     assert (tmp_path / "lin_validation.png").exists()
+
+
+@pytest.mark.parametrize("script,config", [
+    ("lin.py", "Lin"), ("lin2.py", "Lin2"), ("mod.py", "Mod"),
+    ("mod_nofrict.py", "ModNoFrict"), ("mod_linstiff.py", "ModLinStiff")])
+def test_case_configuration_sweep(script, config, tmp_path, monkeypatch):
+    run_case(script, tmp_path, monkeypatch)
+    rows = list(csv.DictReader(open(tmp_path / "summary.csv")))
+    assert [r["config"] for r in rows] == [config, config]
+    assert all(r["status"] == "ok" for r in rows)
+    assert all(0.3 < float(r["frequency_per_rev"]) < 0.8 for r in rows)
+    assert (tmp_path / "fig19_frequency.png").exists()
+    assert (tmp_path / "table1.csv").exists() == (config == "ModNoFrict")
+
+
+def test_case_compare(tmp_path, monkeypatch):
+    run_case("compare.py", tmp_path, monkeypatch)
+    text = (tmp_path / "comparison.md").read_text()
+    assert text.count("\n## ") == 11          # 10 findings and Table 1
+    assert "Lin has the highest frequency" in text
+    table = list(csv.DictReader(open(tmp_path / "table1.csv")))
+    # Table 1 (ModNoFrict trim sweep angle): the tuned 8 and 20 deg values
+    assert float(table[0]["sweep_angle_deg"]) == pytest.approx(0.509,
+                                                               abs=0.02)
+    assert float(table[-1]["sweep_angle_deg"]) == pytest.approx(-0.515,
+                                                                abs=0.02)
 
 
 @pytest.mark.parametrize("notebook", sorted((TOP / "notebooks").glob("*.ipynb")),

@@ -1,0 +1,12 @@
+"""Lin: the baseline blade, clamped, nominal stiffness.
+
+Release-test sweep over collective 8-20 deg at 150 and 1000 N tip force
+(paper section 5); writes the study points, summary.csv, Figs. 19-21 and
+comparison.md into --out (default out/lin).
+
+    python cases/lin.py [--out DIR] [--workers N] [--fast]
+"""
+from rotorlag.report import run_case
+
+if __name__ == "__main__":
+    raise SystemExit(run_case(["Lin"], __doc__, table1=False))
