@@ -349,13 +349,13 @@ def cmd_study(args):
                                  load_configurations)
     from .study import StudyError, StudyInterrupted, point_name, run_study
     configs_file = args.configs
-    available = load_configurations(configs_file)
-    where = configs_file or default_configurations_path()
     if configs_file is not None and not Path(configs_file).exists() and \
-            all(c in available for c in configs_file.split(",")):
+            all(c in load_configurations() for c in configs_file.split(",")):
         raise UsageError(f"--configs '{configs_file}' is the configurations "
                          f"TOML file, as in the other commands; choose "
                          f"configurations with --config {configs_file}")
+    available = load_configurations(configs_file)
+    where = configs_file or default_configurations_path()
     names = list(NAMES) if args.config is None else \
         [c.strip() for c in args.config.split(",")]
     for name in names:
@@ -407,13 +407,13 @@ def cmd_study(args):
         return 130
     wall = time.perf_counter() - start
     failed = records.failed
-    runner = (f"Dask scheduler {args.scheduler}" if args.scheduler else
-              "in-process" if workers == 1 else f"{workers} local processes")
+    runner = records.runner
     s = records.settings
     factors = "".join(f", {k} root lag factor {v:.4f}"
                       for k, v in s["root_lag_factors"].items())
+    runner = f" {runner}" if runner else ""
     print(f"study {args.out}: {len(records)} points ({records.computed} run "
-          f"now on {runner}, {records.reused} kept from an earlier run) in "
+          f"now{runner}, {records.reused} kept from an earlier run) in "
           f"{wall:.1f} s; {s['steps_per_period']} steps a period, "
           f"{s['periods']:g} periods{factors}"
           + (" (--quick grid)" if args.quick else ""))

@@ -41,6 +41,7 @@ import sys
 import threading
 import time
 import traceback
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -355,14 +356,14 @@ class _Pool:
                 raise StudyError(f"--scheduler {scheduler}: cannot connect "
                                  f"({err})") from None
             self.executor = self.client.get_executor(pure=False)
-            self.description = f"Dask scheduler {scheduler}"
+            self.description = f"on the Dask scheduler {scheduler}"
         elif workers > 1:
             self.executor = concurrent.futures.ProcessPoolExecutor(
                 workers, mp_context=multiprocessing.get_context("spawn"),
                 initializer=_worker_init)
-            self.description = f"{workers} local processes"
+            self.description = f"on {workers} local processes"
         else:
-            self.description = "in-process"
+            self.description = "in this process"
 
     def results(self, tasks):
         """Yield (task, record) as the points finish."""
@@ -405,16 +406,21 @@ class StudyRecords(list):
     settings = None
     computed = 0
     reused = 0
+    runner = ""
 
     @property
     def failed(self):
         return [r for r in self if r["status"] != "ok"]
 
 
-def _provenance():
-    info = {"python": sys.version.split()[0], "created": _now()}
+def _code_version():
+    """The commit and modified files of the package's git checkout (empty
+    when installed elsewhere)."""
+    info = {"python": sys.version.split()[0]}
+    root = Path(__file__).resolve().parent.parent
+    if not (root / ".git").exists():
+        return info
     try:
-        root = Path(__file__).resolve().parent.parent
         commit = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"],
                                 capture_output=True, text=True, timeout=5)
         if commit.returncode == 0:
@@ -424,8 +430,15 @@ def _provenance():
                  "rotorlag", "userfunctions"],
                 capture_output=True, text=True, timeout=5)
             # files that differ from the commit (the code that ran)
-            info["git_modified"] = [line[3:] for line in
-                                    dirty.stdout.splitlines()]
+            info["git_modified"] = sorted(line[3:] for line in
+                                          dirty.stdout.splitlines())
+            if info["git_modified"]:
+                diff = subprocess.run(
+                    ["git", "-C", str(root), "diff", "HEAD", "--",
+                     "rotorlag", "userfunctions"],
+                    capture_output=True, timeout=10)
+                info["git_diff_sha256"] = hashlib.sha256(
+                    diff.stdout).hexdigest()[:16]
     except (OSError, subprocess.SubprocessError):
         pass
     return info
@@ -532,6 +545,12 @@ def run_study(out, configs=None, collectives=None, forces=None, *,
         workers = os.cpu_count() or 1
     if workers < 1:
         raise StudyError(f"workers = {workers}: expected at least 1")
+    if scheduler:
+        try:
+            import distributed  # noqa: F401
+        except ImportError:
+            raise StudyError("--scheduler needs Dask: pip install "
+                             "rotorlag[dask]") from None
 
     if blade is None:
         blade = default_blade()
@@ -585,57 +604,10 @@ def run_study(out, configs=None, collectives=None, forces=None, *,
         if isinstance(rec, dict) and rec.get("status") == "ok":
             done[point.name] = rec
     pending = [p for p in points if p.name not in done]
-
-    # the "auto" factors, once, before dispatch (and kept in study.json)
-    resolved = {}
-    for name, cfg in selected.items():
-        if cfg.root_lag_factor == "auto":
-            factor = settings["root_lag_factors"].get(name)
-            if factor is None and any(p.config == name for p in pending):
-                factor = lin2_factor(cfg, blade, int(n_elements))
-            if factor is not None:
-                settings["root_lag_factors"][name] = float(factor)
-                cfg = dataclasses.replace(cfg, root_lag_factor=float(factor))
-        resolved[name] = cfg
-    # the points kept must be those this run would compute
-    for point in list(done):
-        rec = done[point]
-        cfg = resolved[rec["inputs"]["config"]]
-        p = Point(rec["inputs"]["config"], rec["inputs"]["collective_deg"],
-                  rec["inputs"]["force_n"])
-        if rec["inputs"] != _inputs(p, cfg, settings):
-            del done[point]
-    pending = [p for p in points if p.name not in done]
-
-    provenance = _provenance()
-    if old is not None:
-        provenance["created"] = _read_json(study_file).get(
-            "provenance", {}).get("created", provenance["created"])
-    provenance["updated"] = _now()
-    _write_atomic(study_file, json.dumps(
-        {"format": FORMAT, "settings": settings, "provenance": provenance,
-         "grid": {"configs": list(selected),
-                  "collectives_deg": sorted(set(map(float, collectives))),
-                  "forces_n": sorted(set(map(float, forces)))}},
-        indent=2))
-
-    records = dict(done)
-    total, failed = len(points), 0
-    tasks = [(_inputs(p, resolved[p.config], settings), blade,
-              resolved[p.config]) for p in pending]
-    bar = None
-    tty = sys.stderr.isatty()
-    if progress and tty:
-        from tqdm import tqdm
-        bar = tqdm(total=total, initial=len(done), unit="pt",
-                   desc=f"study {out}", dynamic_ncols=True, file=sys.stderr)
-        bar.set_postfix_str("failed 0")
-    elif progress:
-        print(f"study {out}: {total} points, {len(done)} done earlier, "
-              f"{len(pending)} to run", file=sys.stderr, flush=True)
-
-    pool = None
-    previous = None
+    total = len(points)
+    records, failed, computed = dict(done), 0, 0
+    pool = bar = previous = None
+    runner = ""
     if threading.current_thread() is threading.main_thread():
         def on_sigint(signum, frame):
             _INTERRUPTED.set()
@@ -643,26 +615,105 @@ def run_study(out, configs=None, collectives=None, forces=None, *,
         previous = signal.signal(signal.SIGINT, on_sigint)
     _INTERRUPTED.clear()
     try:
+        if pending and scheduler:   # connect first: a bad address fails
+            pool = _Pool(workers, scheduler)      # at once
+        # the "auto" factors, once, before dispatch (kept in study.json)
+        resolved, factor_errors = {}, {}
+        for name, cfg in selected.items():
+            if cfg.root_lag_factor == "auto":
+                factor = settings["root_lag_factors"].get(name)
+                if factor is None and any(p.config == name for p in points):
+                    try:
+                        factor = lin2_factor(cfg, blade, int(n_elements))
+                    except Exception as err:
+                        if _INTERRUPTED.is_set():
+                            raise KeyboardInterrupt from None
+                        factor_errors[name] = RuntimeError(
+                            f"root_lag_factor 'auto' of {name}: "
+                            f"{type(err).__name__}: {err}")
+                        factor_errors[name].__cause__ = err
+                if factor is not None:
+                    settings["root_lag_factors"][name] = float(factor)
+                    cfg = dataclasses.replace(cfg,
+                                              root_lag_factor=float(factor))
+            resolved[name] = cfg
+        # the points kept must be those this run would compute
+        for name in list(done):
+            inp = done[name]["inputs"]
+            point = Point(inp["config"], inp["collective_deg"],
+                          inp["force_n"])
+            if inp != _inputs(point, resolved[point.config], settings):
+                del done[name], records[name]
+        pending = [p for p in points if p.name not in done]
+        tasks = [(_inputs(p, resolved[p.config], settings), blade,
+                  resolved[p.config]) for p in pending
+                 if p.config not in factor_errors]
+        if tasks and pool is None:
+            inline = scheduler is None and (workers == 1 or len(tasks) == 1)
+            pool = _Pool(1 if inline else workers, scheduler)
+        runner = pool.description if pool is not None else ""
+
+        code = _code_version()
+        runs = (_read_json(study_file) or {}).get("runs", []) if old else []
+        last = runs[-1]["code"] if runs else None
+        if done and last is not None and last != code:
+            warnings.warn(
+                f"{study_file}: the {len(done)} points kept were computed by "
+                f"other code ({last.get('git_commit', '?')[:10]}, modified "
+                f"{last.get('git_modified')}) than this run "
+                f"({code.get('git_commit', '?')[:10]}, modified "
+                f"{code.get('git_modified')}); use --restart for a study "
+                f"from one code version", stacklevel=2)
+        runs.append({"started": _now(), "code": code, "runner": runner,
+                     "points_to_run": len(pending),
+                     "points_kept": len(done)})
+        _write_atomic(study_file, json.dumps(
+            {"format": FORMAT, "settings": settings,
+             "grid": {"configs": list(selected),
+                      "collectives_deg": sorted(set(map(float, collectives))),
+                      "forces_n": sorted(set(map(float, forces)))},
+             "runs": runs}, indent=2))
+
+        if progress and sys.stderr.isatty():
+            from tqdm import tqdm
+            bar = tqdm(total=total, initial=len(done), unit="pt",
+                       desc=f"study {out}", dynamic_ncols=True,
+                       file=sys.stderr)
+            bar.set_postfix_str("failed 0")
+        elif progress:
+            where = f" {runner}" if runner else ""
+            print(f"study {out}: {total} points, {len(done)} done earlier, "
+                  f"{len(pending)} to run{where}", file=sys.stderr,
+                  flush=True)
+
+        def finished(record):
+            nonlocal failed, computed
+            inp = record["inputs"]
+            name = point_name(inp["config"], inp["collective_deg"],
+                              inp["force_n"])
+            _write_atomic(out / "points" / f"{name}.json",
+                          json.dumps(record, indent=1))
+            records[name] = record
+            computed += 1
+            failed += record["status"] != "ok"
+            line = _log_line(len(records), total, failed, name, record)
+            if bar is not None:
+                bar.update(1)
+                bar.set_postfix_str(f"failed {failed}")
+                if record["status"] != "ok":
+                    bar.write(line, file=sys.stderr)
+            elif progress:
+                print(line, file=sys.stderr, flush=True)
+
+        for p in pending:
+            if p.config in factor_errors:
+                finished(_failed_record(_inputs(p, resolved[p.config],
+                                                settings),
+                                        factor_errors[p.config]))
         if tasks:
-            pool = _Pool(1 if scheduler is None and len(tasks) == 1
-                         else workers, scheduler)
-            for task, record in pool.results(tasks):
-                inp = task[0]
-                name = point_name(inp["config"], inp["collective_deg"],
-                                  inp["force_n"])
-                _write_atomic(out / "points" / f"{name}.json",
-                              json.dumps(record, indent=1))
-                records[name] = record
-                failed += record["status"] != "ok"
-                if bar is not None:
-                    bar.update(1)
-                    bar.set_postfix_str(f"failed {failed}")
-                    if record["status"] != "ok":
-                        bar.write(_log_line(len(records), total, failed,
-                                            name, record), file=sys.stderr)
-                elif progress:
-                    print(_log_line(len(records), total, failed, name,
-                                    record), file=sys.stderr, flush=True)
+            for _, record in pool.results(tasks):
+                finished(record)
+        if pool is not None:
             pool.close()
             pool = None
     except KeyboardInterrupt:
@@ -683,6 +734,7 @@ def run_study(out, configs=None, collectives=None, forces=None, *,
     write_summary(out / "summary.csv", result)
     result.out = out
     result.settings = settings
-    result.computed = len(tasks)
+    result.computed = computed
+    result.runner = runner
     result.reused = len(done)
     return result

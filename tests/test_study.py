@@ -1,0 +1,354 @@
+"""The study runner (rotorlag.study, ``rotorlag study``): local processes,
+Dask, resume after deletion and after a kill, failed points, settings
+conflicts and command-line errors. Tiny grids, short coarse records
+(1.5 periods, 60 steps a period) to keep the suite fast."""
+import csv
+import json
+import logging
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+import rotorlag
+from rotorlag.cli import main
+from rotorlag.study import (StudyError, grid, load_points, load_settings,
+                            parse_values, point_name, run_study,
+                            summary_rows)
+
+FAST = {"periods": 1.5, "steps_per_period": 60, "progress": False}
+GRID = {"configs": ["Lin", "Mod"], "collectives": [8.0, 14.0],
+        "forces": [150.0]}
+NAMES = ["Lin_8deg_150N", "Lin_14deg_150N", "Mod_8deg_150N",
+         "Mod_14deg_150N"]
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def point_files(out):
+    return sorted(p.name for p in (Path(out) / "points").iterdir())
+
+
+def assert_same(a, b, path="result"):
+    """Equal records up to 1e-9 (wall times left out)."""
+    if isinstance(a, dict):
+        assert set(a) == set(b), path
+        for key in a:
+            if key not in ("wall_time_s",):
+                assert_same(a[key], b[key], f"{path}.{key}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            assert_same(x, y, f"{path}[{i}]")
+    elif isinstance(a, float) and isinstance(b, float):
+        assert a == pytest.approx(b, rel=1e-9, abs=1e-12), path
+    else:
+        assert a == b, path
+
+
+@pytest.fixture(scope="module")
+def local_study(tmp_path_factory):
+    """Lin and Mod at 8 and 14 deg, 150 N, on two local processes."""
+    out = tmp_path_factory.mktemp("study") / "local"
+    records = run_study(out, **GRID, workers=2, **FAST)
+    return out, records
+
+
+def test_grid_parsing_and_names():
+    assert parse_values("8:20:1", "--collective", "deg") == \
+        [float(c) for c in range(8, 21)]
+    assert parse_values("8,14,20", "--collective", "deg") == [8, 14, 20]
+    assert parse_values("0:1:0.1", "--collective", "deg")[-1] == 1.0
+    assert parse_values("8:13:2", "--collective", "deg") == [8, 10, 12]
+    for bad in ["8:20", "8:20:0", "20:8:1", "a,b", "8:20:x", ""]:
+        with pytest.raises(StudyError, match="start:stop:step"):
+            parse_values(bad, "--collective", "deg")
+    assert point_name("Mod", 14.0, 150.0) == "Mod_14deg_150N"
+    assert point_name("Lin", 8.5, 1000.0) == "Lin_8.5deg_1000N"
+    points = grid(["Mod", "Lin"], [14, 8, 8], [1000, 150])
+    assert [p.name for p in points] == [
+        "Mod_8deg_150N", "Mod_14deg_150N", "Mod_8deg_1000N",
+        "Mod_14deg_1000N", "Lin_8deg_150N", "Lin_14deg_150N",
+        "Lin_8deg_1000N", "Lin_14deg_1000N"]
+
+
+def test_local_processes_end_to_end(local_study):
+    out, records = local_study
+    assert [r["status"] for r in records] == ["ok"] * 4
+    assert records.computed == 4 and records.reused == 0
+    assert point_files(out) == sorted(n + ".json" for n in NAMES)
+    # worker processes, not this one
+    assert all(not r["worker"].endswith(f":{os.getpid()}") for r in records)
+    with open(out / "summary.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert [(r["config"], float(r["collective_deg"])) for r in rows] == \
+        [("Lin", 8.0), ("Lin", 14.0), ("Mod", 8.0), ("Mod", 14.0)]
+    for row in rows:
+        assert row["status"] == "ok" and row["error"] == ""
+        assert 0.3 < float(row["frequency_per_rev"]) < 0.8
+        assert 0 < float(row["damping_ratio"]) < 0.2
+        assert 0 < float(row["fit_damping_ratio"]) < 0.2
+        assert float(row["linearized_frequency_hz"]) > 0
+    mod = [r for r in rows if r["config"] == "Mod"]
+    assert all(float(r["friction_work_ratio"]) > 0 for r in mod)
+    assert all(0 < float(r["friction_share_of_dissipation"]) <= 1
+               for r in mod)
+    assert all(float(r["joint_angle_min_deg"]) <
+               float(r["joint_angle_max_deg"]) for r in mod)
+    assert [r["joint_angle_min_deg"] for r in rows if r["config"] == "Lin"] \
+        == ["", ""]
+    # the API view of the same
+    loaded = load_points(out)
+    assert len(loaded) == 4 and all("time" not in r["result"] for r in loaded)
+    assert summary_rows(records)[0]["config"] == "Lin"
+    settings = load_settings(out)
+    assert settings["steps_per_period"] == 60 and settings["periods"] == 1.5
+    assert settings["blade_name"] == "bo105-class"
+    assert settings["n_elements"] == 9
+    assert set(settings["configurations"]) == {"Lin", "Mod"}
+
+
+def test_dask_cluster_gives_the_same_results(local_study, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    out_local, local = local_study
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1,
+                                  processes=True, dashboard_address=None,
+                                  silence_logs=logging.ERROR) as cluster:
+        records = run_study(tmp_path / "dask", configs=["Lin", "Mod"],
+                            collectives=[8.0], forces=[150.0],
+                            scheduler=cluster.scheduler_address, **FAST)
+    assert [r["status"] for r in records] == ["ok", "ok"]
+    by_name = {point_name(r["inputs"]["config"], r["inputs"]["collective_deg"],
+                          r["inputs"]["force_n"]): r for r in local}
+    for rec in records:
+        name = point_name(rec["inputs"]["config"], rec["inputs"]["collective_deg"],
+                          rec["inputs"]["force_n"])
+        assert rec["inputs"] == by_name[name]["inputs"]
+        assert_same(rec["result"], by_name[name]["result"])
+    assert len(list((tmp_path / "dask" / "summary.csv").open())) == 3
+
+
+def test_resume_runs_only_the_missing_point(local_study, tmp_path):
+    out = tmp_path / "resume"
+    shutil.copytree(local_study[0], out)
+    gone = out / "points" / "Mod_8deg_150N.json"
+    old = json.loads(gone.read_text())
+    gone.unlink()
+    kept = {p.name: (p.stat().st_mtime_ns, p.read_text())
+            for p in (out / "points").iterdir()}
+    records = run_study(out, **GRID, workers=2, **FAST)
+    assert records.computed == 1 and records.reused == 3
+    assert point_files(out) == sorted(n + ".json" for n in NAMES)
+    for name, (mtime, text) in kept.items():
+        path = out / "points" / name
+        assert path.stat().st_mtime_ns == mtime and path.read_text() == text
+    new = json.loads(gone.read_text())
+    assert new["status"] == "ok" and new["finished"] >= old["finished"]
+    # deterministic: in this process as in the worker before
+    assert_same(new["result"], old["result"])
+    # nothing left to do
+    again = run_study(out, **GRID, workers=2, **FAST)
+    assert again.computed == 0 and again.reused == 4
+
+
+def start_study(out, *argv):
+    """``python -m rotorlag.cli study`` in its own process group; returns
+    once the first point file is there."""
+    env = dict(os.environ)
+    root = str(Path(rotorlag.__file__).resolve().parent.parent)
+    env["PYTHONPATH"] = os.pathsep.join(
+        [root] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "rotorlag.cli", "study", "--out", str(out),
+         *argv], env=env, start_new_session=True, stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE, text=True)
+    points = out / "points"
+    deadline = time.monotonic() + 120
+    try:
+        while not (points.is_dir() and any(points.glob("*.json"))):
+            assert proc.poll() is None, "the study ended too early"
+            assert time.monotonic() < deadline, "no point file appeared"
+            time.sleep(0.02)
+    except BaseException:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+        raise
+    return proc
+
+
+def test_killed_study_resumes(tmp_path):
+    out = tmp_path / "killed"
+    proc = start_study(out, "--config", "Lin", "--collective", "8:17:3",
+                       "--force", "150", "--periods", "1.5",
+                       "--steps-per-period", "60", "--workers", "2",
+                       "--no-progress")
+    os.killpg(proc.pid, signal.SIGKILL)     # the study and its workers
+    proc.communicate()
+    points = out / "points"
+    survivors = {p.name: p.stat().st_mtime_ns for p in points.glob("*.json")}
+    assert 1 <= len(survivors) < 4
+    records = run_study(out, configs=["Lin"], collectives=[8, 11, 14, 17],
+                        forces=[150], workers=2, **FAST)
+    assert [r["status"] for r in records] == ["ok"] * 4
+    assert records.reused == len(survivors)
+    assert records.computed == 4 - len(survivors)
+    assert sorted(os.listdir(points)) == sorted(
+        f"Lin_{c}deg_150N.json" for c in (8, 11, 14, 17))
+    for name, mtime in survivors.items():
+        assert (points / name).stat().st_mtime_ns == mtime
+    assert len(list((out / "summary.csv").open())) == 5
+
+
+def test_ctrl_c_stops_cleanly(tmp_path):
+    out = tmp_path / "interrupted"
+    proc = start_study(out, "--config", "Lin", "--collective", "8:20:2",
+                       "--force", "150", "--periods", "1.5",
+                       "--steps-per-period", "60", "--workers", "2")
+    os.killpg(proc.pid, signal.SIGINT)      # as Ctrl-C in a terminal
+    start = time.monotonic()
+    _, err = proc.communicate(timeout=60)
+    assert time.monotonic() - start < 10
+    assert proc.returncode == 130
+    done = len(list((out / "points").glob("*.json")))
+    assert f"interrupted: {done} of 7 points done" in err
+    assert "rerun the same command to resume" in err
+    assert not (out / "summary.csv").exists()
+
+
+def test_failed_point_is_recorded_and_the_study_goes_on(capsys, tmp_path):
+    out = tmp_path / "fail"
+    # 1e5 N at the tip: the quasi-static load path finds no equilibrium
+    argv = ["study", "--config", "Lin", "--collective", "8", "--force",
+            "150,100000", "--periods", "1.5", "--steps-per-period", "60",
+            "--workers", "2", "--out", str(out), "--no-progress"]
+    code, stdout, _ = run(capsys, *argv)
+    assert code == 1
+    assert "ok 1, failed 1" in stdout
+    assert "FAILED Lin_8deg_100000N: " in stdout
+    bad = json.loads((out / "points" / "Lin_8deg_100000N.json").read_text())
+    assert bad["status"] == "failed" and bad["result"] is None
+    assert bad["error"] and bad["error"] in stdout
+    assert "Traceback" in bad["traceback"]
+    assert "release_test" in bad["traceback"]
+    good = out / "points" / "Lin_8deg_150N.json"
+    assert json.loads(good.read_text())["status"] == "ok"
+    with open(out / "summary.csv") as fh:
+        rows = {r["force_n"]: r for r in csv.DictReader(fh)}
+    assert rows["100000.0"]["status"] == "failed"
+    assert rows["100000.0"]["error"] == bad["error"].splitlines()[0]
+    assert rows["100000.0"]["frequency_hz"] == ""
+    assert rows["150.0"]["status"] == "ok"
+    # a rerun keeps the good point and retries the failed one
+    mtime = good.stat().st_mtime_ns
+    code, stdout, _ = run(capsys, *argv)
+    assert code == 1 and "1 run now" in stdout and "1 kept" in stdout
+    assert good.stat().st_mtime_ns == mtime
+
+
+def test_other_settings_are_refused(local_study, tmp_path, capsys):
+    out = tmp_path / "conflict"
+    shutil.copytree(local_study[0], out)
+    with pytest.raises(StudyError) as info:
+        run_study(out, **GRID, workers=1, periods=1.5, steps_per_period=80,
+                  progress=False)
+    message = str(info.value)
+    for word in ["study.json", "steps_per_period = 60", "80", "--restart"]:
+        assert word in message
+    code, _, err = run(capsys, "study", "--out", str(out), "--config",
+                       "Lin", "--periods", "2", "--steps-per-period", "60",
+                       "--no-progress")
+    assert code == 2 and "periods = 1.5" in err and "--restart" in err
+    # another configuration file with a different Mod
+    from rotorlag.configurations import default_configurations_path
+    text = default_configurations_path().read_text()
+    mod = '[config.Mod]\nroot = "joint"\nspring = "nonlinear"'
+    assert mod in text
+    path = tmp_path / "configs.toml"
+    path.write_text(text.replace(mod, mod.replace("nonlinear",
+                                                  "linear_soft")))
+    with pytest.raises(StudyError, match="configuration 'Mod' differs"):
+        run_study(out, **GRID, configurations_file=path, workers=1, **FAST)
+    assert point_files(out) == sorted(n + ".json" for n in NAMES)
+    # --restart discards the old points
+    records = run_study(out, configs=["Lin"], collectives=[8.0],
+                        forces=[150.0], workers=1, restart=True,
+                        periods=1.5, steps_per_period=80, progress=False)
+    assert records.computed == 1
+    assert point_files(out) == ["Lin_8deg_150N.json"]
+    assert load_settings(out)["steps_per_period"] == 80
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--collective", "8:20"], ["--collective '8:20'", "start:stop:step"]),
+    (["--collective", "8:60:1"], ["--collective '8:60:1'", "60", "+-45"]),
+    (["--force=150,-5"], ["--force '150,-5'", "positive"]),
+    (["--force", "150,abc"], ["--force '150,abc'", "list"]),
+    (["--config", "Lin,Nope"], ["--config 'Lin,Nope'", "'Nope'", "have:"]),
+    (["--configs", "Lin,Mod"], ["--configs 'Lin,Mod'", "--config Lin,Mod"]),
+    (["--configs", "missing.toml"], ["missing.toml"]),
+    (["--workers", "0"], ["--workers 0"]),
+    (["--periods", "1"], ["--periods 1", "1.2"]),
+])
+def test_bad_study_arguments(capsys, tmp_path, argv, words):
+    code, _, err = run(capsys, "study", "--out", str(tmp_path / "x"), *argv)
+    assert code == 2
+    for word in words:
+        assert word in err
+    assert not (tmp_path / "x").exists()
+
+
+def test_scheduler_without_dask(capsys, tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "distributed", None)
+    code, _, err = run(capsys, "study", "--out", str(tmp_path / "x"),
+                       "--scheduler", "tcp://127.0.0.1:8786")
+    assert code == 2 and "pip install rotorlag[dask]" in err
+    assert not (tmp_path / "x").exists()
+
+
+def test_lin2_factor_is_resolved_once_and_kept(tmp_path, monkeypatch):
+    """The "auto" factor is computed in the parent before dispatch, stored
+    in study.json and reused by a rerun (no second computation)."""
+    import rotorlag.configurations as configurations
+    calls = []
+
+    def fake_factor(config, blade, n_elements=9):
+        calls.append(config.name)
+        return 0.5
+
+    monkeypatch.setattr(configurations, "lin2_factor", fake_factor)
+    out = tmp_path / "lin2"
+    records = run_study(out, configs=["Lin2"], collectives=[8.0],
+                        forces=[150.0], workers=1, **FAST)
+    assert calls == ["Lin2"]
+    assert records[0]["inputs"]["root_lag_factor"] == 0.5
+    assert load_settings(out)["root_lag_factors"] == {"Lin2": 0.5}
+    (out / "points" / "Lin2_8deg_150N.json").unlink()
+    run_study(out, configs=["Lin2"], collectives=[8.0], forces=[150.0],
+              workers=1, **FAST)
+    assert calls == ["Lin2"]
+    # Lin2 softened: below Lin's 0.65/rev
+    assert 0.3 < records[0]["result"]["frequency_per_rev"] < 0.62
+
+
+def test_lin2_factor_failure_fails_only_its_points(tmp_path, monkeypatch):
+    import rotorlag.configurations as configurations
+
+    def broken(config, blade, n_elements=9):
+        raise ValueError("no bracket")
+
+    monkeypatch.setattr(configurations, "lin2_factor", broken)
+    records = run_study(tmp_path / "x", configs=["Lin", "Lin2"],
+                        collectives=[8.0], forces=[150.0], workers=1, **FAST)
+    assert [r["status"] for r in records] == ["ok", "failed"]
+    assert records[1]["error"] == ("RuntimeError: root_lag_factor 'auto' of "
+                                   "Lin2: ValueError: no bracket")
+    assert "no bracket" in records[1]["traceback"]
