@@ -134,14 +134,20 @@ def lag_mode(config, blade, collective, n_elements=9, factor=None,
     of the mode at unit tip lag). ``lock_angle`` [rad]: the angle of a
     locked joint."""
     from .aero import AeroSettings
-    from .modal import modal_analysis
     from .trim import hover_trim
     aero = AeroSettings() if blade.aero is not None else None
     model = config.model(blade, None, collective, n_elements, factor=factor,
                          aero=aero, lock_angle=lock_angle)
     if aero is not None:
         hover_trim(blade, collective, model=model)
-    res = modal_analysis(blade, model=model)
+    return lag_mode_of(model)
+
+
+def lag_mode_of(model):
+    """The lag mode of an assembled model about its current equilibrium
+    (see :func:`lag_mode`)."""
+    from .modal import modal_analysis
+    res = modal_analysis(model.blade, model=model)
     i = res.index("lag1")
     return {"frequency_hz": float(res.frequency_hz[i]),
             "damping_ratio": float(res.damping_ratio[i]),

@@ -34,11 +34,13 @@ from pathlib import Path
 
 import numpy as np
 
+import exudyn as exu
+
 from .aero import AeroSettings
 from .dynamics import DYNAMIC_TOLERANCE, simulate
 from .energy import ENERGIES, WORKS, EnergyBalance
 from .identification import identify
-from .configurations import lag_mode
+from .configurations import lag_mode_of
 from .quasistatic import LAG, run_load_path
 from .trim import hover_trim
 
@@ -168,6 +170,27 @@ class ReleaseResult:
         return plot_release(self, path)
 
 
+def locked_lag_mode(config, blade, model, n_elements=9):
+    """The linearized reference of a release test: the lag mode about the
+    trim of ``model`` (a model of ``config`` for ``blade`` with
+    ``n_elements``), with the joint locked at its
+    trim angle where there is one. The locked model starts from the trimmed
+    state with the trim's inflow, which is its own trim (the lock carries
+    the joint torque), so no second trim is needed."""
+    if not config.has_joint:
+        return lag_mode_of(model)
+    locked = dataclasses.replace(config, root="locked").model(
+        blade, model.rotor_speed, model.collective, n_elements,
+        aero=model.aero, lock_angle=model.root.angle(model))
+    locked.set_inflow(model.inflow_ratio)
+    initial = exu.ConfigurationType.Initial
+    locked.mbs.systemData.SetODE2Coordinates(
+        model.mbs.systemData.GetODE2Coordinates(configuration=initial),
+        configuration=initial)
+    locked.solved = True
+    return lag_mode_of(locked)
+
+
 def release_test(blade, config, collective, force, periods=3.0,
                  step=None, n_elements=9, dynamic_inflow=False,
                  load_steps=10, tolerance=DYNAMIC_TOLERANCE,
@@ -193,12 +216,7 @@ def release_test(blade, config, collective, force, periods=3.0,
     start = time.perf_counter()
     model = config.model(blade, None, collective, n_elements, aero=aero)
     trim = hover_trim(blade, collective, model=model)
-    # the reference: the joint locked at its trim angle where there is one
-    locked = dataclasses.replace(config, root="locked") \
-        if config.has_joint else config
-    linearized = lag_mode(locked, blade, collective, n_elements,
-                          lock_angle=model.root.angle(model)
-                          if config.has_joint else 0.0)
+    linearized = locked_lag_mode(config, blade, model, n_elements)
     period = 1.0 / linearized["frequency_hz"]
     step = period / steps_per_period if step is None else step
     trim_tip = model.tip_displacement()
