@@ -366,10 +366,10 @@ def cmd_study(args):
     collectives = forces = None
     if args.collective is not None:
         collectives = _study_values(args.collective, "--collective", "deg")
-        bad = [c for c in collectives if not -45 <= c <= 45]
-        if bad:
-            raise UsageError(f"--collective '{args.collective}': {bad[0]:g} "
-                             f"is not within +-45 deg")
+        if not all(-45 <= c <= 45 for c in collectives):
+            raise UsageError(f"--collective '{args.collective}': expected "
+                             f"degrees within +-45, got {min(collectives):g} "
+                             f"to {max(collectives):g}")
     if args.force is not None:
         forces = _study_values(args.force, "--force", "N")
         if any(f <= 0 for f in forces):

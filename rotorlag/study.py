@@ -448,11 +448,13 @@ def _check_settings(path, old, new):
     """Refuse a directory whose study.json has other settings."""
     for key in COMPARED:
         if old.get(key) != new.get(key):
+            blade = (f" (blade {old.get('blade_source')} vs "
+                     f"{new.get('blade_source')})"
+                     if key.startswith("blade") else "")
             raise StudyError(
                 f"{path}: this directory holds a study with {key} = "
                 f"{old.get(key)!r}, the new run has {key} = "
-                f"{new.get(key)!r} (blade {old.get('blade_source')} vs "
-                f"{new.get('blade_source')}); use another --out or "
+                f"{new.get(key)!r}{blade}; use another --out or "
                 f"--restart to discard the old points")
     for name, fp in new["configurations"].items():
         if name in old.get("configurations", {}) and \

@@ -289,7 +289,8 @@ def test_other_settings_are_refused(local_study, tmp_path, capsys):
 
 @pytest.mark.parametrize("argv, words", [
     (["--collective", "8:20"], ["--collective '8:20'", "start:stop:step"]),
-    (["--collective", "8:60:1"], ["--collective '8:60:1'", "60", "+-45"]),
+    (["--collective", "8:60:1"], ["--collective '8:60:1'", "+-45",
+                                   "8 to 60"]),
     (["--force=150,-5"], ["--force '150,-5'", "positive"]),
     (["--force", "150,abc"], ["--force '150,abc'", "list"]),
     (["--config", "Lin,Nope"], ["--config 'Lin,Nope'", "'Nope'", "have:"]),
