@@ -358,6 +358,13 @@ class _Pool:
             self.executor = self.client.get_executor(pure=False)
             self.description = f"on the Dask scheduler {scheduler}"
         elif workers > 1:
+            main = getattr(sys.modules.get("__main__"), "__file__", None)
+            if main is not None and not os.path.exists(main):
+                # spawn re-imports the main script in every worker
+                raise StudyError(
+                    f"the main script {main} cannot be re-imported by "
+                    f"worker processes (a script read from stdin?): run it "
+                    f"from a file, or use workers=1")
             self.executor = concurrent.futures.ProcessPoolExecutor(
                 workers, mp_context=multiprocessing.get_context("spawn"),
                 initializer=_worker_init)
