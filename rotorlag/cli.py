@@ -227,10 +227,14 @@ def cmd_release(args):
     if args.periods < 1.2:
         raise UsageError(f"--periods {args.periods}: at least 1.2 lag "
                          f"periods are needed (two peaks)")
+    if args.decay_periods is not None and args.decay_periods <= args.periods:
+        raise UsageError(f"--decay-periods {args.decay_periods}: must exceed "
+                         f"--periods {args.periods}")
     result = release_test(blade, config, math.radians(args.collective),
                           args.force, periods=args.periods,
                           step=args.step, n_elements=args.elements,
-                          dynamic_inflow=args.dynamic_inflow)
+                          dynamic_inflow=args.dynamic_inflow,
+                          decay_periods=args.decay_periods)
     data = result.to_dict()
     if args.plot:
         result.plot(args.plot)
@@ -255,8 +259,10 @@ def cmd_release(args):
           f"friction {d['friction']:.3f} J, airloads {d['aerodynamic']:.3f} "
           f"J, structural damping {d['structural_damping']:.3f} J; balance "
           f"residual {e['residual_j']:.2g} J")
+    decay = (f" ({data['friction_work_ratio_decay']:.3f} until the end)"
+             if args.decay_periods else "")
     print(f"  friction work / initial energy {data['friction_work_ratio']:.3f}"
-          f"; {data['simulated_time_s']:.3f} s simulated in "
+          f"{decay}; {data['simulated_time_s']:.3f} s simulated in "
           f"{data['wall_time_s']:.2f} s")
     return 0
 
@@ -426,6 +432,14 @@ def cmd_study(args):
     if failed:
         print("  rerun the same command to retry the failed points")
     print(f"  summary: {Path(args.out) / 'summary.csv'}")
+    if not args.no_report:
+        from .report import write_report
+        from .study import summary_rows
+        paths = write_report(args.out, summary_rows(records),
+                             load_blade(args.blade), available)
+        print(f"  report: {', '.join(p.name for p in paths.values())} "
+              f"(the paper's findings against ours: "
+              f"{paths['comparison']})")
     return 1 if failed else 0
 
 
@@ -524,7 +538,10 @@ def build_parser():
     p.add_argument("--force", type=float, required=True,
                    help="in-plane tip force [N]")
     p.add_argument("--periods", type=float, default=3.0,
-                   help="record length in lag periods (default 3)")
+                   help="identification window in lag periods (default 3)")
+    p.add_argument("--decay-periods", type=float, default=None,
+                   help="continue the record to this many lag periods "
+                        "(friction work until decay)")
     p.add_argument("--step", type=float, default=None,
                    help="time step [s] (default: period / 200)")
     p.add_argument("--dynamic-inflow", action="store_true",
@@ -586,6 +603,8 @@ def build_parser():
                    help="flexible beam elements (default 9)")
     p.add_argument("--restart", action="store_true",
                    help="discard the points of an earlier study in DIR")
+    p.add_argument("--no-report", action="store_true",
+                   help="skip the figures, Table 1 and comparison.md")
     p.add_argument("--no-progress", action="store_true",
                    help="no progress bar or per-point lines")
     p.set_defaults(func=cmd_study)

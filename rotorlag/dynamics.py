@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+import exudyn as exu
+
 #: Default Newton relative tolerance of the time integration; 1e-8 costs
 #: about 30x more iterations with EA ~ 1e9 N (shared/EXUDYN-NOTES.md).
 DYNAMIC_TOLERANCE = 1e-6
@@ -49,6 +51,13 @@ def simulate(model, end_time, step, spectral_radius=0.9,
     hooks.extend(added)
     try:
         model.mbs.SolveDynamic(ss, showHints=False, showCausingItems=False)
+    except exu.SolverError as err:
+        reached = model.mbs.systemData.GetTime()
+        raise exu.SolverError(
+            f"time integration failed at t = {reached:.4g} s of {end_time:.4g}"
+            f" s ({err}): Newton did not converge with step {step:.3g} s "
+            f"and relative tolerance {tolerance:g}; a smaller step (more "
+            f"steps a period) or a smaller tip force may help") from None
     finally:
         for hook in added:
             hooks.remove(hook)

@@ -47,6 +47,8 @@ from .trim import hover_trim
 #: Time steps per linearized lag period (see docs/release.md: halving the
 #: step changes the identified values by less than the issue's 0.2 % / 2 %).
 STEPS_PER_PERIOD = 200
+#: Largest tip deflection by the held force, as a share of the radius.
+MAX_DEFLECTION = 0.3
 
 
 @dataclass
@@ -209,6 +211,12 @@ def release_test(blade, config, collective, force, periods=3.0,
     if periods < 1.2:
         raise ValueError(f"periods = {periods}: the identification needs at "
                          f"least 1.2 lag periods (two peaks)")
+    if not abs(collective) <= math.radians(45):
+        raise ValueError(f"collective = {math.degrees(collective):g} deg: "
+                         f"expected radians within +-45 deg")
+    if not (math.isfinite(force) and force != 0):
+        raise ValueError(f"force = {force} N: the release test needs a "
+                         f"finite, nonzero tip force")
     if decay_periods is not None and not decay_periods > periods:
         raise ValueError(f"decay_periods = {decay_periods} must exceed "
                          f"periods = {periods}")
@@ -222,6 +230,13 @@ def release_test(blade, config, collective, force, periods=3.0,
     trim_tip = model.tip_displacement()
     trim_state = np.array(model.mbs.systemData.GetODE2Coordinates())
     path = run_load_path(model, np.linspace(0.0, force, load_steps + 1))
+    deflection = float(np.linalg.norm(model.tip_displacement() - trim_tip))
+    if deflection > MAX_DEFLECTION * blade.radius:
+        raise ValueError(
+            f"force = {force:g} N deflects the tip by {deflection:.3g} m, "
+            f"more than {MAX_DEFLECTION:g} of the radius {blade.radius:g} m: "
+            f"outside the range of a release test (the airloads and the "
+            f"linearized reference assume small motion about the trim)")
     energy = float(np.trapezoid(path.force, path.displacement))
     torque = getattr(model.root, "torque", None)
     work0 = float(torque.work.sum()) if torque is not None else 0.0

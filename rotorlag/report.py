@@ -270,13 +270,16 @@ def findings(curves, table1=None):
             - 1
         near = bool(np.all(np.abs(rel) < 0.02))
         inside = np.array([WINDOW[0] <= x <= WINDOW[1] for x in c])
-        if inside.any() and (~inside).any():
+        # a dip needs at least two collectives inside and two outside
+        if inside.sum() >= 2 and (~inside).sum() >= 2:
             dip = float(rel[inside].mean() - rel[~inside].mean())
             depression = dip < -0.005
             dip_text = f"; mean Mod/Lin2 - 1 inside minus outside " \
                        f"{WINDOW[0]:g}-{WINDOW[1]:g} deg: {100 * dip:+.2f} %"
         else:
-            depression, dip_text = False, "; window not covered"
+            depression, dip_text = False, ("; the grid does not resolve the "
+                                           "window (two points inside and "
+                                           "two outside needed)")
         return (_verdict(near and depression, near),
                 f"Mod/Lin2 - 1 = {_fmt(100 * rel, 2)} % at {_fmt(c, 0)} deg"
                 f"{dip_text}")

@@ -76,3 +76,15 @@ def test_record_continued_until_decay(blade):
     assert abs(long.energy_balance["residual_share"]) < 0.01
     with pytest.raises(ValueError, match="decay_periods"):
         release_test(*args, periods=3.0, decay_periods=2.0)
+
+
+def test_bad_release_inputs_are_refused(blade):
+    config = load_configurations()["Lin"]
+    with pytest.raises(ValueError, match="collective = 80 deg"):
+        release_test(blade, config, math.radians(80), 150.0)
+    with pytest.raises(ValueError, match="nonzero tip force"):
+        release_test(blade, config, math.radians(8), 0.0)
+    # 10 kN bends the tip by 1.5 m: beyond the small motion about the trim
+    with pytest.raises(ValueError, match="deflects the tip by"):
+        release_test(blade, load_configurations()["Mod"], math.radians(14),
+                     1e4)
