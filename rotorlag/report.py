@@ -25,6 +25,8 @@ STYLE = {"Lin": "C0", "Lin2": "C1", "Mod": "C3", "ModNoFrict": "C2",
 #: The paper's soft-regime window of collective [deg] (Mod's frequency
 #: depression, ModLinStiff equal to Mod).
 WINDOW = (12.0, 15.0)
+#: Relative difference within which two configurations tie.
+TIE = 1e-3
 
 
 def _fit_per_rev(row):
@@ -335,8 +337,10 @@ def findings(curves, table1=None):
             for force in curves.forces():
                 c = grid(force, names)
                 values = np.array([curves.at(n, force, z, c) for n in names])
-                best = pick(values, axis=0)
-                share = float(np.mean(best == names.index(name)))
+                # ties count (ModLinStiff is Mod where the spring is soft)
+                mine = values[names.index(name)]
+                share = float(np.mean(np.abs(mine - pick(values, axis=0))
+                                      <= TIE * np.abs(mine)))
                 shares.append(share)
                 texts.append(f"{force:g} N: {label} at "
                              f"{100 * share:.0f} % of {len(c)} collectives "
@@ -346,11 +350,13 @@ def findings(curves, table1=None):
         return compute
 
     add("ModLinStiff has the highest damping",
-        "highest of all at most collectives (> 50 %) at both forces "
-        "(partly: at one)", extreme("ModLinStiff", np.argmax, "highest"))
+        "highest of all (ties within 0.1 % included) at most collectives "
+        "(> 50 %) at both forces (partly: at one)",
+        extreme("ModLinStiff", np.max, "highest"))
     add("ModNoFrict has the lowest damping",
-        "lowest of all at most collectives (> 50 %) at both forces "
-        "(partly: at one)", extreme("ModNoFrict", np.argmin, "lowest"))
+        "lowest of all (ties within 0.1 % included) at most collectives "
+        "(> 50 %) at both forces (partly: at one)",
+        extreme("ModNoFrict", np.min, "lowest"))
 
     def friction_share():
         c = grid(SMALL, ["Mod"], (8.0, 14.0))
