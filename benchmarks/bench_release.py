@@ -1,61 +1,77 @@
 """Release test speed: wall time of one release test per configuration
-(default blade, 12 deg, 150 N, 3 periods, 200 steps a period), the
-real-time factor of its time integration, and the share of the integration
-spent in the Python callbacks (rotating-frame loads, airloads, joint
-torque), timed by wrapping them.
+(default blade, 12 deg, 150 N, 3 periods, 200 steps a period, and 100 steps
+a period, which also meets the step criterion of docs/release.md), the
+real-time factor of its time integration (simulated seconds per wall
+second), and the shares of the integration spent in the Python force
+callbacks (rotating-frame loads, airloads, joint torque) and in the energy
+balance's post-step recording, timed by wrapping them. Each figure is the
+fastest of ``--repeat`` runs (the machine's timing noise is +-30 %).
 
-    PYTHONPATH=. python3 benchmarks/bench_release.py
+    PYTHONPATH=. python3 benchmarks/bench_release.py [--repeat 3]
 """
+import argparse
 import math
 import time
 
 from rotorlag import dynamics, release
 from rotorlag.blade import default_blade
 from rotorlag.configurations import NAMES, load_configurations
+from rotorlag.energy import EnergyBalance
 from userfunctions import JointTorque, RotatingFrameLoads
 from userfunctions.aero import AeroLoads
 
-SPENT = {"python": 0.0}
+SPENT = {"callbacks": 0.0, "energy": 0.0}
 
 
-def timed(function):
+def timed(function, key):
     def wrapper(*args, **kwargs):
         t0 = time.perf_counter()
         try:
             return function(*args, **kwargs)
         finally:
-            SPENT["python"] += time.perf_counter() - t0
+            SPENT[key] += time.perf_counter() - t0
     return wrapper
 
 
 def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--repeat", type=int, default=3)
+    args = parser.parse_args()
     for cls in (RotatingFrameLoads, AeroLoads):
-        cls.__call__ = timed(cls.__call__)
-        cls.jacobian = timed(cls.jacobian)
-    JointTorque.__call__ = timed(JointTorque.__call__)
+        cls.__call__ = timed(cls.__call__, "callbacks")
+        cls.jacobian = timed(cls.jacobian, "callbacks")
+    JointTorque.__call__ = timed(JointTorque.__call__, "callbacks")
+    EnergyBalance.record = timed(EnergyBalance.record, "energy")
     integrate = dynamics.simulate
     spent = {}
 
     def measured(*args, **kwargs):
-        SPENT["python"] = 0.0
+        SPENT.update(callbacks=0.0, energy=0.0)
         t0 = time.perf_counter()
         n = integrate(*args, **kwargs)
-        spent["wall"] = time.perf_counter() - t0
-        spent["python"] = SPENT["python"]
+        spent.update(SPENT, wall=time.perf_counter() - t0)
         return n
 
     release.simulate = measured
     blade = default_blade()
     configs = load_configurations()
-    print("config       release [s]  integration [s]  simulated [s]  "
-          "real-time factor  Python callbacks")
+    print("config       steps/period  release [s]  integration [s]  "
+          "simulated [s]  real-time factor  callbacks  energy record")
     for name in NAMES:
-        result = release.release_test(blade, configs[name], math.radians(12),
-                                      150.0)
-        sim = result.time[-1]
-        print(f"{name:12s} {result.wall_time:11.2f}  {spent['wall']:15.2f}  "
-              f"{sim:13.3f}  {sim / spent['wall']:16.2f}  "
-              f"{100 * spent['python'] / spent['wall']:14.0f} %")
+        for steps in (200, 100):
+            best = None
+            for _ in range(args.repeat):
+                result = release.release_test(blade, configs[name],
+                                              math.radians(12), 150.0,
+                                              steps_per_period=steps)
+                if best is None or spent["wall"] < best[1]["wall"]:
+                    best = (result, dict(spent))
+            result, s = best
+            sim = result.time[-1]
+            print(f"{name:12s} {steps:12d} {result.wall_time:12.2f} "
+                  f"{s['wall']:16.2f} {sim:14.3f} {sim / s['wall']:17.2f} "
+                  f"{100 * s['callbacks'] / s['wall']:9.0f} % "
+                  f"{100 * s['energy'] / s['wall']:12.0f} %", flush=True)
 
 
 if __name__ == "__main__":

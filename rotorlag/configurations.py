@@ -173,8 +173,11 @@ def lin2_factor(config, blade, n_elements=9):
     """Root lag-stiffness factor of a Lin2 configuration whose linearized
     lag frequency about the hover trim (Lin2 is linear: its release test
     gives the same, docs/release.md) equals :func:`lin2_target`."""
-    key = (config.name, config.source, blade.source, blade.name,
-           config.match_config, config.match_collective, config.match_force,
+    from .study import fingerprint
+    # by content: a changed blade or configuration of the same name or
+    # file gets its own factor
+    matched = load_configurations(config.source)[config.match_config]
+    key = (fingerprint(config), fingerprint(matched), fingerprint(blade),
            n_elements)
     if key in _LIN2_CACHE:
         return _LIN2_CACHE[key]
