@@ -74,6 +74,16 @@ class ReleaseResult:
     energy: dict = field(default_factory=dict, repr=False)
     energy_balance: dict = field(default_factory=dict)
     window: float = math.inf         # end of the identification window [s]
+    slider_work: np.ndarray | None = field(default=None, repr=False)
+    # (n, N) cumulative friction work of each slider [J], at joint_times
+    joint_times: np.ndarray | None = field(default=None, repr=False)
+
+    def slider_work_at(self, until):
+        """Friction work of each slider [J] up to time ``until`` [s]."""
+        if self.slider_work is None or not len(self.slider_work):
+            return []
+        i = np.searchsorted(self.joint_times, until, side="right") - 1
+        return [float(w) for w in self.slider_work[max(i, 0)]]
 
     def _friction_ratio(self, until):
         if self.friction_work is None or self.potential_energy <= 0:
@@ -124,6 +134,8 @@ class ReleaseResult:
             "matrix_pencil": self.identified["matrix_pencil"],
             "friction_work_ratio": self.friction_work_ratio,
             "friction_work_ratio_decay": self.friction_work_ratio_decay,
+            "slider_work_j": self.slider_work_at(self.window),
+            "slider_work_decay_j": self.slider_work_at(math.inf),
             "friction_work_j": (float(self.friction_work[-1])
                                 if self.friction_work is not None else 0.0),
             "potential_energy_j": self.potential_energy,
@@ -239,7 +251,7 @@ def release_test(blade, config, collective, force, periods=3.0,
             f"linearized reference assume small motion about the trim)")
     energy = float(np.trapezoid(path.force, path.displacement))
     torque = getattr(model.root, "torque", None)
-    work0 = float(torque.work.sum()) if torque is not None else 0.0
+    work0 = torque.work.copy() if torque is not None else 0.0
     model.set_tip_force([0.0, 0.0, 0.0])
     rows = [(0.0, *(model.tip_displacement() - trim_tip))]
     balance = EnergyBalance(model, steady_state=trim_state)
@@ -258,12 +270,14 @@ def release_test(blade, config, collective, force, periods=3.0,
              tolerance, record=record)
     data = np.array(rows)
     t, tip = data[:, 0], data[:, 1:]
-    angle = sticking = work = None
+    angle = sticking = work = slider_work = joint_times = None
     if torque is not None:
         rec = model.root.history[history_start:]
+        joint_times = np.array([r[0] for r in rec], float)
         angle = np.array([r[1] for r in rec])
         sticking = np.array([r[3] for r in rec])
-        work = np.array([r[4].sum() for r in rec]) - work0
+        slider_work = np.array([r[4] for r in rec]) - work0
+        work = slider_work.sum(axis=1)
     # about the equilibrium the fit finds: with friction the motion settles
     # about another state than the trim (the sliders hold it)
     inside = t <= window + 0.5 * step
@@ -278,4 +292,5 @@ def release_test(blade, config, collective, force, periods=3.0,
         potential_energy=energy, period=period, step=step,
         wall_time=time.perf_counter() - start, trim=trim_data, spring=spring,
         energy=balance.arrays(), energy_balance=balance.summary(energy),
-        window=float(t[inside][-1]))
+        window=float(t[inside][-1]), slider_work=slider_work,
+        joint_times=joint_times)

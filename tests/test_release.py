@@ -73,6 +73,13 @@ def test_record_continued_until_decay(blade):
     assert long.friction_work_ratio == pytest.approx(
         short.friction_work_ratio, rel=1e-9)
     assert long.friction_work_ratio_decay >= long.friction_work_ratio > 0
+    # the work of each slider adds up to the friction work of the window
+    d = long.to_dict()
+    assert sum(d["slider_work_j"]) == pytest.approx(
+        long.friction_work_ratio * long.potential_energy, rel=1e-9)
+    assert len(d["slider_work_j"]) == 2
+    assert all(a <= b + 1e-12 for a, b in zip(d["slider_work_j"],
+                                             d["slider_work_decay_j"]))
     assert abs(long.energy_balance["residual_share"]) < 0.01
     with pytest.raises(ValueError, match="decay_periods"):
         release_test(*args, periods=3.0, decay_periods=2.0)
