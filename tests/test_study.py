@@ -353,3 +353,22 @@ def test_lin2_factor_failure_fails_only_its_points(tmp_path, monkeypatch):
     assert records[1]["error"] == ("RuntimeError: root_lag_factor 'auto' of "
                                    "Lin2: ValueError: no bracket")
     assert "no bracket" in records[1]["traceback"]
+
+
+def test_quick_study_and_report_end_to_end(capsys, tmp_path):
+    # the README's main command: the --quick grid (30 points) on two local
+    # processes, then the report
+    out = tmp_path / "quick"
+    code, stdout, _ = run(capsys, "study", "--quick", "--out", str(out),
+                          "--workers", "2", "--no-progress")
+    assert code == 0, stdout
+    assert "30 points" in stdout and "ok 30, failed 0" in stdout
+    with open(out / "summary.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 30 and all(r["status"] == "ok" for r in rows)
+    assert all(0.3 < float(r["frequency_per_rev"]) < 0.8 for r in rows)
+    text = (out / "comparison.md").read_text()
+    assert text.count("\n## ") == 11 and "not evaluated" not in text
+    for name in ("fig16_mode_shapes.png", "fig19_frequency.png",
+                 "fig20_damping.png", "fig21_friction.png", "table1.csv"):
+        assert (out / name).stat().st_size > 0
