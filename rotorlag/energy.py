@@ -43,6 +43,8 @@ import numpy as np
 
 import exudyn as exu
 
+from userfunctions import compiled
+
 from .frames import tait_bryan_local_g, tait_bryan_to_matrix
 from .rotating import _apply, _cross
 
@@ -88,8 +90,21 @@ class EnergyBalance:
 
     def energies(self):
         """Kinetic, strain, centrifugal and joint energy [J] now."""
-        model = self.model
         q, q_t = self._state()
+        if compiled.AVAILABLE:
+            kinetic, centrifugal = compiled.rigid_body_energies(
+                q, q_t, self.reference_positions, self.reference_rotations,
+                self.mass, self.first_moment, self.inertia,
+                self.model.rotor_speed)
+        else:
+            kinetic, centrifugal = self.rigid_body_energies(q, q_t)
+        return {"kinetic": float(kinetic), "strain": self.strain_energy(),
+                "centrifugal": float(centrifugal),
+                "joint": self.joint_energy()}
+
+    def rigid_body_energies(self, q, q_t):
+        """Kinetic energy and centrifugal potential [J] at ``q, q_t`` (the
+        numpy reference of the compiled kernel)."""
         nodes, rates = q.reshape(-1, 6), q_t.reshape(-1, 6)
         angles = self.reference_rotations + nodes[:, 3:]
         rotation = tait_bryan_to_matrix(angles)
@@ -100,7 +115,7 @@ class EnergyBalance:
                              omega, self.first_moment)), 1)
                          + 0.5 * np.sum(omega * _apply(self.inertia, omega),
                                         1))
-        shaft = np.array([0.0, 0.0, model.rotor_speed])
+        shaft = np.array([0.0, 0.0, self.model.rotor_speed])
         x = self.reference_positions + nodes[:, :3]
         om_x = _cross(shaft, x)
         om_chi = _cross(shaft, _apply(rotation, self.first_moment))
@@ -108,9 +123,7 @@ class EnergyBalance:
         centrifugal = -0.5 * np.sum(
             self.mass * np.sum(om_x * om_x, 1) + 2 * np.sum(om_x * om_chi, 1)
             + np.sum(w * _apply(self.inertia, w), 1))
-        return {"kinetic": float(kinetic), "strain": self.strain_energy(),
-                "centrifugal": float(centrifugal),
-                "joint": self.joint_energy()}
+        return kinetic, centrifugal
 
     def strain_energy(self):
         """Strain energy of the beam elements [J]."""

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from rotorlag.aero import section_airloads
+from rotorlag.aero import SPEED_OF_SOUND, section_airloads
 from rotorlag.frames import (rotation_x, tait_bryan_local_g,
                              tait_bryan_to_matrix)
 from rotorlag.rotating import _cross
 
+from . import compiled
 from .batched import BatchedLoads
 
 
@@ -57,7 +58,24 @@ class AeroLoads(BatchedLoads):
                                             @ self.reference_positions)
         self.segment_reference_rotations = (self.interpolation
                                             @ self.reference_rotations)
+        self.polar_arrays = (compiled.polar_arrays(segments.polars)
+                             if compiled.AVAILABLE else None)
+        self.xi_flat = np.ascontiguousarray(self.xi[:, 0])
         self.calls = 0
+
+    def _constants(self):
+        s = self.segments
+        return (self.segment_reference_positions,
+                self.segment_reference_rotations, self.reference_rotations,
+                self.node_a, self.node_b, self.xi_flat, self.offset,
+                self.chord_rotation, self.rotor_speed, float(self.inflow),
+                self.density, np.asarray(self.lift_factor, float), s.chord,
+                s.width, s.polar_index, *self.polar_arrays, SPEED_OF_SOUND)
+
+    def single(self, q, q_t):
+        if self.polar_arrays is None:
+            return self.forces(q, q_t)
+        return compiled.aero_forces(q, q_t, *self._constants())
 
     def kinematics(self, q, q_t):
         """Segment position, velocity (hub frame) and chord-frame rotation

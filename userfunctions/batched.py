@@ -27,10 +27,15 @@ class BatchedLoads:
     def forces(self, q, q_t):
         raise NotImplementedError
 
+    def single(self, q, q_t):
+        """Forces for one state (Exudyn's call in every Newton iteration);
+        subclasses use a compiled kernel here (userfunctions.compiled)."""
+        return self.forces(q, q_t)
+
     def __call__(self, mbs, t, itemNumber, q, q_t):
         self.calls += 1
         q, q_t = np.asarray(q, float), np.asarray(q_t, float)
-        f = self.forces(q, q_t)
+        f = self.single(q, q_t)
         self.last = (q, q_t, f)     # Newton's last call: the accepted state
         return f
 

@@ -8,6 +8,7 @@ import numpy as np
 from rotorlag.frames import tait_bryan_local_g, tait_bryan_to_matrix
 from rotorlag.rotating import rotary_loads
 
+from . import compiled
 from .batched import BatchedLoads
 
 
@@ -46,3 +47,12 @@ class RotatingFrameLoads(BatchedLoads):
             self.first_moment, self.second_moment, self.rotor_speed)
         moment = (np.swapaxes(g, -1, -2) @ torque[..., None])[..., 0]
         return np.concatenate([force, moment], -1).reshape(shape + (-1,))
+
+    def _constants(self):
+        return (self.reference_positions, self.reference_rotations,
+                self.first_moment, self.second_moment, self.rotor_speed)
+
+    def single(self, q, q_t):
+        if not compiled.AVAILABLE:
+            return self.forces(q, q_t)
+        return compiled.rotating_forces(q, q_t, *self._constants())
