@@ -26,6 +26,7 @@ dissipated by slider i over a step is ``T_i |z_new - z|``.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -83,6 +84,21 @@ class NonlinearSpring:
                           + np.maximum(a - hi, 0.0))
         return np.sign(phi) * (self.k_soft * a + extra)
 
+    def torque_of(self, phi):
+        """:meth:`torque` of one angle as a Python float (the joint's user
+        function calls it every Newton iteration; numpy's overhead on
+        scalars was most of its cost)."""
+        a = abs(phi)
+        dk = self.k_stiff - self.k_soft
+        if self.width == 0:
+            extra = dk * max(a - self.transition, 0.0)
+        else:
+            lo = self.transition - 0.5 * self.width
+            inside = min(max(a, lo), lo + self.width) - lo
+            extra = dk * (inside * inside / (2 * self.width)
+                          + max(a - lo - self.width, 0.0))
+        return math.copysign(self.k_soft * a + extra, phi)
+
     def energy(self, angle):
         """Potential ``int_0^phi M dphi`` [J] (even in phi)."""
         a = np.abs(np.asarray(angle, dtype=float))
@@ -116,6 +132,9 @@ class LinearSpring:
 
     def torque(self, angle):
         return self.k * np.asarray(angle, dtype=float)
+
+    def torque_of(self, phi):
+        return self.k * phi
 
     def energy(self, angle):
         return 0.5 * self.k * np.asarray(angle, dtype=float)**2
@@ -177,6 +196,14 @@ class Iwan:
         new = np.where(stick, sliders, angle - element / k)
         work = limit * np.abs(new - sliders)
         return element.sum(), new, element, stick, work
+
+    def torque_of(self, angle, sliders, slip):
+        """The torque of :meth:`step` alone, as a Python float, for one
+        angle [rad], the committed ``sliders`` and ``slip`` torques."""
+        total = 0.0
+        for k, z, limit in zip(self.k, sliders, slip):
+            total += min(max(k * (angle - z), -limit), limit)
+        return total
 
     def tangent(self, angle, sliders, slip=None):
         """Tangent stiffness dM/dphi at fixed committed sliders: the sum of

@@ -294,9 +294,8 @@ class BladeModel:
             self.mesh.first_moment,
             second_moment_from_inertia(self.mesh.inertia), self.rotor_speed)
         self.rotating_frame = self.mbs.AddObject(ObjectGenericODE2(
-            nodeNumbers=self.nodes, massMatrix=np.zeros((n, n)),
-            stiffnessMatrix=stiffness, dampingMatrix=damping,
-            forceVector=force, forceUserFunction=self.rotating_loads,
+            nodeNumbers=self.nodes, stiffnessMatrix=stiffness,
+            dampingMatrix=damping, forceVector=force, forceUserFunction=self.rotating_loads,
             jacobianUserFunction=self.rotating_loads.jacobian))
 
     def _add_airloads(self, settings):
@@ -324,8 +323,7 @@ class BladeModel:
             settings.density)
         n = 6 * len(self.nodes)
         self.aero_object = self.mbs.AddObject(ObjectGenericODE2(
-            nodeNumbers=self.nodes, massMatrix=np.zeros((n, n)),
-            stiffnessMatrix=np.zeros((n, n)), dampingMatrix=np.zeros((n, n)),
+            nodeNumbers=self.nodes,
             forceUserFunction=self.airloads,
             jacobianUserFunction=self.airloads.jacobian))
         self.set_inflow(0.0)

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from rotorlag.friction import (FrictionParameterError, Iwan, NonlinearSpring,
+from rotorlag.friction import (FrictionParameterError, Iwan, LinearSpring,
+                               NonlinearSpring,
                                jenkins_equivalent)
 
 
@@ -121,3 +122,19 @@ def test_bad_parameters(make, words):
         make()
     for word in words:
         assert word in str(err.value)
+
+
+def test_scalar_torques_equal_the_array_laws():
+    # the joint user function's scalar paths against the numpy laws
+    angles = np.linspace(-0.03, 0.03, 1201)
+    for spring in (NonlinearSpring(2.8e4, 1.5e6, 0.0105, 0.0039),
+                   NonlinearSpring(2.8e4, 1.5e6, 0.0105),
+                   LinearSpring(3.0e4)):
+        scalar = np.array([spring.torque_of(float(a)) for a in angles])
+        assert np.allclose(scalar, spring.torque(angles), rtol=1e-12,
+                           atol=1e-9)
+    iwan = Iwan((1.45e5, 1.27e5), (146.0, 268.0))
+    sliders = [0.001, -0.002]
+    for a in np.linspace(-0.01, 0.01, 401):
+        assert iwan.torque_of(float(a), sliders, iwan.slip) == pytest.approx(
+            iwan.step(a, np.array(sliders))[0], rel=1e-12, abs=1e-9)

@@ -33,12 +33,16 @@ class JointTorque:
 
     def torque(self, angle):
         """Joint torque at ``angle`` [rad] from the committed state."""
-        m = float(self.spring.torque(angle)) if self.spring is not None else 0.0
+        angle = float(angle)
+        m = self.spring.torque_of(angle) if self.spring is not None else 0.0
         if self.friction is not None:
+            sliders = self.sliders.tolist()
             if self.stick:
-                m += float(np.dot(self.friction.k, angle - self.sliders))
+                m += sum(k * (angle - z)
+                         for k, z in zip(self.friction.k, sliders))
             else:
-                m += self.friction.step(angle, self.sliders, self.slip)[0]
+                m += self.friction.torque_of(angle, sliders,
+                                             self.slip.tolist())
         return m
 
     def __call__(self, mbs, t, itemNumber, rotation, angularVelocity,
