@@ -15,7 +15,7 @@ from rotorlag.energy import EnergyBalance
 from userfunctions import compiled
 
 pytestmark = pytest.mark.skipif(not compiled.AVAILABLE,
-                                reason="numba not installed")
+                                reason="compiled kernels off (numba missing or ROTORLAG_COMPILED=0)")
 
 
 def perturbed_state(model, seed):
