@@ -25,7 +25,10 @@ class AeroLoads(BatchedLoads):
     its moment likewise, as body torques ``G^T R^T M`` on the angles.
 
     ``inflow`` (the induced velocity v_i [m/s], down positive) and
-    ``lift_factor`` (tip loss) may be changed between solves.
+    ``lift_factor`` (tip loss) may be changed between solves. Exudyn's
+    single-state call runs the compiled kernel of
+    :mod:`userfunctions.compiled` (the same arithmetic), the batched
+    Jacobian this numpy one.
     """
 
     bandwidth = 1               # a segment couples the two nodes of its element
@@ -65,11 +68,14 @@ class AeroLoads(BatchedLoads):
 
     def _constants(self):
         s = self.segments
+        lift_factor = np.asarray(self.lift_factor, float)
+        if lift_factor.ndim == 0:                 # a scalar was set
+            lift_factor = np.full(len(self.xi), float(lift_factor))
         return (self.segment_reference_positions,
                 self.segment_reference_rotations, self.reference_rotations,
                 self.node_a, self.node_b, self.xi_flat, self.offset,
                 self.chord_rotation, self.rotor_speed, float(self.inflow),
-                self.density, np.asarray(self.lift_factor, float), s.chord,
+                self.density, lift_factor, s.chord,
                 s.width, s.polar_index, *self.polar_arrays, SPEED_OF_SOUND)
 
     def single(self, q, q_t):

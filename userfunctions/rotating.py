@@ -19,7 +19,9 @@ class RotatingFrameLoads(BatchedLoads):
 
     A node's rotation is ``R(a_ref + a)``, its body angular velocity
     ``G(a) a'``, and a body torque ``tau`` acts on the angles as
-    ``G^T tau``. The Jacobian is the batched one of :class:`BatchedLoads`.
+    ``G^T tau``. The Jacobian is the batched one of :class:`BatchedLoads`;
+    Exudyn's single-state call runs the compiled kernel of
+    :mod:`userfunctions.compiled`.
     """
 
     bandwidth = 0               # node-local loads
