@@ -399,7 +399,8 @@ def cmd_study(args):
             scheduler=args.scheduler, blade=args.blade,
             configurations_file=configs_file,
             steps_per_period=args.steps_per_period, periods=args.periods,
-            n_elements=args.elements, quick=args.quick,
+            n_elements=args.elements, dynamic_inflow=args.dynamic_inflow,
+            quick=args.quick,
             progress=not args.no_progress, restart=args.restart)
     except StudyError as err:
         raise UsageError(str(err)) from None
@@ -603,6 +604,9 @@ def build_parser():
                    help="flexible beam elements (default 9)")
     p.add_argument("--restart", action="store_true",
                    help="discard the points of an earlier study in DIR")
+    p.add_argument("--dynamic-inflow", action="store_true",
+                   help="Pitt-Peters uniform inflow in the release tests "
+                        "(default frozen at the trim)")
     p.add_argument("--no-report", action="store_true",
                    help="skip the figures, Table 1 and comparison.md")
     p.add_argument("--no-progress", action="store_true",

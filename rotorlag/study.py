@@ -61,7 +61,10 @@ QUICK = {"collectives": (8.0, 14.0, 20.0), "forces": (150.0, 1000.0),
 
 #: Settings that a rerun in the same directory must match (study.json).
 COMPARED = ("blade_name", "blade_fingerprint", "steps_per_period",
-            "periods", "n_elements", "package_version", "exudyn_version")
+            "periods", "n_elements", "dynamic_inflow", "package_version",
+            "exudyn_version")
+#: Values of settings that study files written before them did not record.
+ASSUMED = {"dynamic_inflow": False}
 
 SUMMARY_COLUMNS = (
     "config", "collective_deg", "force_n", "status", "frequency_hz",
@@ -282,6 +285,7 @@ def _inputs(point, config, settings):
             "steps_per_period": settings["steps_per_period"],
             "periods": settings["periods"],
             "n_elements": settings["n_elements"],
+            "dynamic_inflow": settings["dynamic_inflow"],
             "root_lag_factor": config.root_lag_factor}
 
 
@@ -305,7 +309,8 @@ def run_point(task):
                 blade, config, math.radians(inputs["collective_deg"]),
                 inputs["force_n"], periods=inputs["periods"],
                 steps_per_period=inputs["steps_per_period"],
-                n_elements=inputs["n_elements"])
+                n_elements=inputs["n_elements"],
+                dynamic_inflow=inputs.get("dynamic_inflow", False))
             record["result"] = _jsonable(result.to_dict())
         except Exception as err:
             if _INTERRUPTED.is_set():      # Ctrl-C inside an Exudyn callback
@@ -454,7 +459,7 @@ def _code_version():
 def _check_settings(path, old, new):
     """Refuse a directory whose study.json has other settings."""
     for key in COMPARED:
-        if old.get(key) != new.get(key):
+        if old.get(key, ASSUMED.get(key)) != new.get(key):
             blade = (f" (blade {old.get('blade_source')} vs "
                      f"{new.get('blade_source')})"
                      if key.startswith("blade") else "")
@@ -498,7 +503,8 @@ def _log_line(done, total, failed, name, record):
 def run_study(out, configs=None, collectives=None, forces=None, *,
               workers=None, scheduler=None, blade=None,
               configurations_file=None, steps_per_period=None, periods=None,
-              n_elements=9, quick=False, progress=True, restart=False):
+              n_elements=9, dynamic_inflow=False, quick=False, progress=True,
+              restart=False):
     """Run (or resume) a release-test study into the directory ``out``.
 
     ``configs`` names (default :data:`rotorlag.configurations.NAMES`),
@@ -506,8 +512,9 @@ def run_study(out, configs=None, collectives=None, forces=None, *,
     150 and 1000); ``quick`` changes the defaults to :data:`QUICK`.
     ``blade`` a path or :class:`rotorlag.blade.Blade` (default: the shipped
     blade), ``configurations_file`` a TOML (default: the shipped one),
-    ``steps_per_period`` (default 200) and ``periods`` (default 3) of each
-    release test. ``workers`` local processes (default ``os.cpu_count()``;
+    ``steps_per_period`` (default 200), ``periods`` (default 3) and
+    ``dynamic_inflow`` (Pitt-Peters; default frozen) of each release test.
+    ``workers`` local processes (default ``os.cpu_count()``;
     1 runs in this process) or ``scheduler`` the address of a Dask
     scheduler. ``progress``: a bar on a terminal, one line per point
     otherwise (stderr). ``restart`` discards the points of an earlier study
@@ -585,7 +592,8 @@ def run_study(out, configs=None, collectives=None, forces=None, *,
         "blade_fingerprint": fingerprint(blade),
         "configurations_file": cfile, "configurations": cfps,
         "steps_per_period": steps_per_period, "periods": float(periods),
-        "n_elements": int(n_elements), "package_version": __version__,
+        "n_elements": int(n_elements),
+        "dynamic_inflow": bool(dynamic_inflow), "package_version": __version__,
         "exudyn_version": exudyn.__version__, "root_lag_factors": {},
     }
     out.mkdir(parents=True, exist_ok=True)

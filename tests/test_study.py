@@ -372,3 +372,28 @@ def test_quick_study_and_report_end_to_end(capsys, tmp_path):
     for name in ("fig16_mode_shapes.png", "fig19_frequency.png",
                  "fig20_damping.png", "fig21_friction.png", "table1.csv"):
         assert (out / name).stat().st_size > 0
+
+
+def test_dynamic_inflow_is_a_study_setting(capsys, tmp_path):
+    out = tmp_path / "dyn"
+    argv = ["study", "--config", "Lin", "--collective", "14", "--force",
+            "150", "--periods", "1.5", "--steps-per-period", "60",
+            "--workers", "1", "--out", str(out), "--no-progress",
+            "--no-report"]
+    code, stdout, _ = run(capsys, *argv, "--dynamic-inflow")
+    assert code == 0, stdout
+    record = load_points(out)[0]
+    assert record["inputs"]["dynamic_inflow"] is True
+    assert load_settings(out)["dynamic_inflow"] is True
+    frozen = run_study(tmp_path / "frozen", configs=["Lin"],
+                       collectives=[14.0], forces=[150.0], workers=1,
+                       **FAST)[0]["result"]
+    # the option reaches the release test: Pitt-Peters inflow adds about
+    # 4 % to the lag damping here (0.0256 vs 0.0246)
+    dynamic = record["result"]
+    assert dynamic["fit"]["damping_ratio"] > 1.02 * frozen["fit"][
+        "damping_ratio"]
+    assert dynamic["frequency_hz"] == pytest.approx(frozen["frequency_hz"],
+                                                    rel=0.02)
+    code, stdout, err = run(capsys, *argv)          # without the option
+    assert code == 2 and "dynamic_inflow" in err
