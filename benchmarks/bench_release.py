@@ -17,8 +17,8 @@ from rotorlag import dynamics, release
 from rotorlag.blade import default_blade
 from rotorlag.configurations import NAMES, load_configurations
 from rotorlag.energy import EnergyBalance
-from userfunctions import JointTorque, RotatingFrameLoads
-from userfunctions.aero import AeroLoads
+from userfunctions import JointTorque
+from userfunctions.batched import BatchedLoads
 
 SPENT = {"callbacks": 0.0, "energy": 0.0}
 
@@ -37,9 +37,10 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
-    for cls in (RotatingFrameLoads, AeroLoads):
-        cls.__call__ = timed(cls.__call__, "callbacks")
-        cls.jacobian = timed(cls.jacobian, "callbacks")
+    # every load user function is a BatchedLoads (the rotating-frame loads
+    # and the airloads are summed into one)
+    BatchedLoads.__call__ = timed(BatchedLoads.__call__, "callbacks")
+    BatchedLoads.jacobian = timed(BatchedLoads.jacobian, "callbacks")
     JointTorque.__call__ = timed(JointTorque.__call__, "callbacks")
     EnergyBalance.record = timed(EnergyBalance.record, "energy")
     integrate = dynamics.simulate

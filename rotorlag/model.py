@@ -12,9 +12,10 @@ inertial loads of the rotating hub frame (:mod:`rotorlag.rotating`): the
 linear centrifugal force, centrifugal stiffness and Coriolis damping of the
 nodal masses as constant matrices, and the rotation-dependent terms
 (propeller moment, gyroscopic and offset-mass loads) through a force user
-function. The same item carries the structural damping ``beta K0``, K0 the
-bending and torsion stiffness of the unloaded beams (Exudyn 1.13.6 ignores
-the beam section's damping matrix).
+function; with airloads, the same user function adds them (one Exudyn
+call per residual). The same item carries the structural damping
+``beta K0``, K0 the bending and torsion stiffness of the unloaded beams
+(Exudyn 1.13.6 ignores the beam section's damping matrix).
 
 Node ``i`` has the reference position ``(r_i, 0, 0)`` and the reference
 rotation ``collective + twist(r_i)`` about x: collective is applied at the
@@ -37,6 +38,7 @@ from exudyn.itemInterface import (LoadForceVector, MarkerBodyPosition,
 
 from userfunctions import RotatingFrameLoads
 from userfunctions.aero import AeroLoads
+from userfunctions.batched import SummedLoads
 
 from .aero import AeroSettings, make_segments, prandtl_tip_loss
 from .discretize import discretize
@@ -321,11 +323,13 @@ class BladeModel:
             self.reference_positions, self.reference_rotations, segments,
             node_a, node_b, xi, offset, chord_angle, self.rotor_speed,
             settings.density)
-        n = 6 * len(self.nodes)
-        self.aero_object = self.mbs.AddObject(ObjectGenericODE2(
-            nodeNumbers=self.nodes,
-            forceUserFunction=self.airloads,
-            jacobianUserFunction=self.airloads.jacobian))
+        # one user function for the rotating-frame loads and the airloads
+        loads = SummedLoads(self.rotating_loads, self.airloads)
+        self.mbs.SetObjectParameter(self.rotating_frame, "forceUserFunction",
+                                    loads)
+        self.mbs.SetObjectParameter(self.rotating_frame,
+                                    "jacobianUserFunction", loads.jacobian)
+        self.frame_loads = loads
         self.set_inflow(0.0)
 
     def set_inflow(self, inflow_ratio):

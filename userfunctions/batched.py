@@ -99,3 +99,32 @@ class BatchedLoads:
         self.calls += 1
         d_q, d_v = self.derivatives(q, q_t)
         return -(fODE2 * d_q + fODE2_t * d_v)
+
+
+class SummedLoads(BatchedLoads):
+    """Several :class:`BatchedLoads` on the same nodes as one user function:
+    one Exudyn call per residual instead of one per part (each call costs
+    ~10 us of argument conversion). Each part keeps its ``calls`` count and
+    its ``last`` evaluation (read by post-step functions)."""
+
+    def __init__(self, *parts):
+        self.parts = parts
+        self.bandwidth = max(p.bandwidth for p in parts)
+        self.calls = 0
+
+    def forces(self, q, q_t):
+        return sum(p.forces(q, q_t) for p in self.parts)
+
+    def single(self, q, q_t):
+        total = 0.0
+        for p in self.parts:
+            p.calls += 1
+            f = p.single(q, q_t)
+            p.last = (q, q_t, f)
+            total = total + f
+        return total
+
+    def jacobian(self, mbs, t, itemNumber, q, q_t, fODE2, fODE2_t):
+        for p in self.parts:
+            p.calls += 1
+        return super().jacobian(mbs, t, itemNumber, q, q_t, fODE2, fODE2_t)
