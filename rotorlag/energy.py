@@ -88,9 +88,10 @@ class EnergyBalance:
         q_t = np.asarray(data.GetODE2Coordinates_t())[:self.n]
         return q, q_t
 
-    def energies(self):
-        """Kinetic, strain, centrifugal and joint energy [J] now."""
-        q, q_t = self._state()
+    def energies(self, state=None):
+        """Kinetic, strain, centrifugal and joint energy [J] now (``state``:
+        the ODE2 coordinates and velocities, default read from Exudyn)."""
+        q, q_t = self._state() if state is None else state
         if compiled.AVAILABLE:
             kinetic, centrifugal = compiled.rigid_body_energies(
                 q, q_t, self.reference_positions, self.reference_rotations,
@@ -149,11 +150,12 @@ class EnergyBalance:
             energy += float(0.5 * np.sum(k * (angle - torque.sliders)**2))
         return energy
 
-    def powers(self):
+    def powers(self, state=None):
         """Power of the airloads on the blade and power dissipated by the
-        structural damping [W] now."""
+        structural damping [W] now, and the steady airloads' work
+        ``F0 . q``."""
         model = self.model
-        q, q_t = self._state()
+        q, q_t = self._state() if state is None else state
         aero = (float(model.airloads.forces_at(q, q_t) @ q_t)
                 if model.airloads is not None else 0.0)
         damping = float(q_t @ model.structural_damping @ q_t)
@@ -164,9 +166,10 @@ class EnergyBalance:
         return float(torque.work.sum()) if torque is not None else 0.0
 
     def record(self, model=None, t=0.0):
-        e = self.energies()
-        self.rows.append((float(t), *(e[k] for k in ENERGIES), *self.powers(),
-                          self.friction_work()))
+        state = self._state()
+        e = self.energies(state)
+        self.rows.append((float(t), *(e[k] for k in ENERGIES),
+                          *self.powers(state), self.friction_work()))
 
     def arrays(self):
         """Time, energies, works (cumulative from the first record) and the

@@ -62,7 +62,6 @@ class ReleaseResult:
     tip: np.ndarray                  # (n, 3) displacement from trim [m]
     joint_angle: np.ndarray | None   # [rad]
     sticking: np.ndarray | None      # (n, N) flags
-    friction_work: np.ndarray | None  # (n,) cumulative, all sliders [J]
     identified: dict
     linearized: dict
     potential_energy: float
@@ -77,6 +76,13 @@ class ReleaseResult:
     slider_work: np.ndarray | None = field(default=None, repr=False)
     # (n, N) cumulative friction work of each slider [J], at joint_times
     joint_times: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def friction_work(self):
+        """(n,) cumulative friction work of all sliders [J] (None without a
+        joint)."""
+        return None if self.slider_work is None else \
+            self.slider_work.sum(axis=1)
 
     def slider_work_at(self, until):
         """Friction work of each slider [J] up to time ``until`` [s]."""
@@ -270,14 +276,13 @@ def release_test(blade, config, collective, force, periods=3.0,
              tolerance, record=record)
     data = np.array(rows)
     t, tip = data[:, 0], data[:, 1:]
-    angle = sticking = work = slider_work = joint_times = None
+    angle = sticking = slider_work = joint_times = None
     if torque is not None:
         rec = model.root.history[history_start:]
         joint_times = np.array([r[0] for r in rec], float)
         angle = np.array([r[1] for r in rec])
         sticking = np.array([r[3] for r in rec])
         slider_work = np.array([r[4] for r in rec]) - work0
-        work = slider_work.sum(axis=1)
     # about the equilibrium the fit finds: with friction the motion settles
     # about another state than the trim (the sliders hold it)
     inside = t <= window + 0.5 * step
@@ -288,7 +293,7 @@ def release_test(blade, config, collective, force, periods=3.0,
     return ReleaseResult(
         config=config.name, collective=collective, force=float(force),
         time=t, tip=tip, joint_angle=angle, sticking=sticking,
-        friction_work=work, identified=identified, linearized=linearized,
+        identified=identified, linearized=linearized,
         potential_energy=energy, period=period, step=step,
         wall_time=time.perf_counter() - start, trim=trim_data, spring=spring,
         energy=balance.arrays(), energy_balance=balance.summary(energy),
