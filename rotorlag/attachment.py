@@ -162,7 +162,7 @@ class JointRoot:
         # Exudyn calls the post-step function after every converged static
         # or time step (not after a failed Newton), which is where the
         # sliders are committed
-        model.post_step_hooks.append(self._post_step)
+        model.post_step_hooks.append(self.commit)
         return joint
 
     def loads_changed(self, model):
@@ -188,16 +188,14 @@ class JointRoot:
                              self.torque.sticking.copy(),
                              self.torque.work.copy()))
 
-    def records(self):
-        """Committed states as arrays: ``time`` [s] (nan for static steps),
-        ``angle`` [rad], ``sliders`` (n, N) [rad], ``sticking`` (n, N),
-        ``work`` (n, N) cumulative friction work of each slider [J]."""
-        if not self.history:
+    def records(self, start=0):
+        """Committed states from entry ``start`` on as arrays: ``time`` [s]
+        (nan for static steps), ``angle`` [rad], ``sliders`` (n, N) [rad],
+        ``sticking`` (n, N), ``work`` (n, N) cumulative friction work of
+        each slider [J]."""
+        if len(self.history) <= start:
             return {}
-        time, angle, sliders, sticking, work = zip(*self.history)
+        time, angle, sliders, sticking, work = zip(*self.history[start:])
         return {"time": np.array([np.nan if t is None else t for t in time]),
                 "angle": np.array(angle), "sliders": np.array(sliders),
                 "sticking": np.array(sticking), "work": np.array(work)}
-
-    def _post_step(self, model, t):
-        self.commit(model, t)

@@ -154,12 +154,15 @@ def lag_mode_of(model):
             "tip_flap_per_lag": float(res.shape("lag1")["flap"][-1])}
 
 
-def lin2_target(config, blade, n_elements=9):
+def lin2_target(config, blade, n_elements=9, target_config=None):
     """Lag frequency [Hz] that a Lin2 configuration matches: the release
     test of ``match_config`` at ``match_collective`` and ``match_force``
     (damped-sine fit of three periods), or without a force (or without an
-    aero table) its linearization about the trim with the sliders sliding."""
-    target_config = load_configurations(config.source)[config.match_config]
+    aero table) its linearization about the trim with the sliders sliding.
+    ``target_config``: the matched configuration, if already loaded."""
+    if target_config is None:
+        target_config = load_configurations(config.source)[
+            config.match_config]
     if config.match_force is None or blade.aero is None:
         return lag_mode(target_config.sliding(), blade,
                         config.match_collective, n_elements)["frequency_hz"]
@@ -181,7 +184,7 @@ def lin2_factor(config, blade, n_elements=9):
            n_elements)
     if key in _LIN2_CACHE:
         return _LIN2_CACHE[key]
-    target = lin2_target(config, blade, n_elements)
+    target = lin2_target(config, blade, n_elements, matched)
 
     def mismatch(log_factor):
         return lag_mode(config, blade, config.match_collective, n_elements,

@@ -8,8 +8,6 @@ release-test convergence study.
 """
 from __future__ import annotations
 
-import numpy as np
-
 import exudyn as exu
 
 #: Default Newton relative tolerance of the time integration; 1e-8 costs
@@ -63,15 +61,3 @@ def simulate(model, end_time, step, spectral_radius=0.9,
             hooks.remove(hook)
     return n
 
-
-def tip_recorder():
-    """A ``record`` callable that stores time and tip displacement; read
-    its ``data()`` afterwards: (t, displacement (n, 3))."""
-    rows = []
-
-    def record(model, t):
-        rows.append((t, *model.tip_displacement()))
-
-    record.data = lambda: (np.array([r[0] for r in rows]),
-                           np.array([r[1:] for r in rows]))
-    return record

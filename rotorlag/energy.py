@@ -192,14 +192,14 @@ class EnergyBalance:
                            + out["friction"])
         return out
 
-    def summary(self, reference=None):
+    def summary(self, reference=None, arrays=None):
         """Change of each energy and each work over the record [J]; the
         energy dissipated by friction, structural damping and airloads
         (minus the perturbation work) and the friction share of it; the
         residual at the end and its largest magnitude, and as shares of
         ``reference`` [J] (e.g. the energy put into the initial
-        deflection)."""
-        a = self.arrays()
+        deflection). ``arrays``: those of :meth:`arrays`, if at hand."""
+        a = self.arrays() if arrays is None else arrays
         out = {f"{name}_change_j": float(a[name][-1] - a[name][0])
                for name in ENERGIES}
         out.update({f"{name}_work_j": float(a[name][-1]) for name in WORKS})

@@ -329,7 +329,6 @@ class BladeModel:
                                     loads)
         self.mbs.SetObjectParameter(self.rotating_frame,
                                     "jacobianUserFunction", loads.jacobian)
-        self.frame_loads = loads
         self.set_inflow(0.0)
 
     def set_inflow(self, inflow_ratio):

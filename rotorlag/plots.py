@@ -183,8 +183,7 @@ def plot_release(result, path=None):
     ax.set_title("tip trajectory", fontsize=9)
     ax = axes[1, 0]
     if has_joint:
-        n = len(result.joint_angle)
-        tj = t[-n:] if len(t) >= n else np.linspace(t[0], t[-1], n)
+        tj = result.joint_times
         ax.plot(tj, np.degrees(result.joint_angle))
         stuck = result.sticking.all(axis=1)
         ax.fill_between(tj, 0, 1, where=stuck, color="orange", alpha=0.3,

@@ -39,7 +39,7 @@ import exudyn as exu
 from .aero import AeroSettings
 from .dynamics import DYNAMIC_TOLERANCE, simulate
 from .energy import ENERGIES, WORKS, EnergyBalance
-from .identification import identify
+from .identification import identify, per_cycle_decrement
 from .configurations import lag_mode_of
 from .quasistatic import LAG, run_load_path
 from .trim import hover_trim
@@ -115,7 +115,6 @@ class ReleaseResult:
         in-plane tip motion [m], frequency [Hz], damping ratio (about the
         fitted equilibrium; continue the record, ``decay_periods``, for a
         backbone)."""
-        from .identification import per_cycle_decrement
         y = self.tip[:, 1] - self.identified["fit"]["offset"]
         rows = per_cycle_decrement(self.time, y)
         return [{"amplitude_m": float(a), "frequency_hz": float(f),
@@ -278,15 +277,15 @@ def release_test(blade, config, collective, force, periods=3.0,
     t, tip = data[:, 0], data[:, 1:]
     angle = sticking = slider_work = joint_times = None
     if torque is not None:
-        rec = model.root.history[history_start:]
-        joint_times = np.array([r[0] for r in rec], float)
-        angle = np.array([r[1] for r in rec])
-        sticking = np.array([r[3] for r in rec])
-        slider_work = np.array([r[4] for r in rec]) - work0
+        rec = model.root.records(history_start)
+        joint_times, angle = rec["time"], rec["angle"]
+        sticking = rec["sticking"]
+        slider_work = rec["work"] - work0
     # about the equilibrium the fit finds: with friction the motion settles
     # about another state than the trim (the sliders hold it)
     inside = t <= window + 0.5 * step
     identified = identify(t[inside], tip[inside, 1], from_rest=True)
+    arrays = balance.arrays()
     trim_data = trim.to_dict()
     trim_data["rotor_speed_rad_s"] = model.rotor_speed
     spring = model.root.attachment.spring if torque is not None else None
@@ -296,6 +295,6 @@ def release_test(blade, config, collective, force, periods=3.0,
         identified=identified, linearized=linearized,
         potential_energy=energy, period=period, step=step,
         wall_time=time.perf_counter() - start, trim=trim_data, spring=spring,
-        energy=balance.arrays(), energy_balance=balance.summary(energy),
+        energy=arrays, energy_balance=balance.summary(energy, arrays),
         window=float(t[inside][-1]), slider_work=slider_work,
         joint_times=joint_times)

@@ -68,14 +68,11 @@ class AeroLoads(BatchedLoads):
 
     def _constants(self):
         s = self.segments
-        lift_factor = np.asarray(self.lift_factor, float)
-        if lift_factor.ndim == 0:                 # a scalar was set
-            lift_factor = np.full(len(self.xi), float(lift_factor))
         return (self.segment_reference_positions,
                 self.segment_reference_rotations, self.reference_rotations,
                 self.node_a, self.node_b, self.xi_flat, self.offset,
                 self.chord_rotation, self.rotor_speed, float(self.inflow),
-                self.density, lift_factor, s.chord,
+                self.density, self.lift_factor, s.chord,
                 s.width, s.polar_index, *self.polar_arrays, SPEED_OF_SOUND)
 
     def single(self, q, q_t):
