@@ -4,7 +4,9 @@ a period, which also meets the step criterion of docs/release.md), the
 real-time factor of its time integration (simulated seconds per wall
 second), and the shares of the integration spent in the Python force
 callbacks (rotating-frame loads, airloads, joint torque) and in the energy
-balance's post-step recording, timed by wrapping them. Each figure is the
+balance (its post-step recording and, after the integration, the strain
+and joint energies it takes from Exudyn's sensors and the root's
+records), timed by wrapping them; at 150 and 1000 N. Each figure is the
 fastest of ``--repeat`` runs (the machine's timing noise is +-30 %).
 
     PYTHONPATH=. python3 benchmarks/bench_release.py [--repeat 3]
@@ -45,6 +47,7 @@ def main():
     BatchedLoads.jacobian = timed(BatchedLoads.jacobian, "callbacks")
     JointTorque.__call__ = timed(JointTorque.__call__, "callbacks")
     EnergyBalance.record = timed(EnergyBalance.record, "energy")
+    EnergyBalance._filled = timed(EnergyBalance._filled, "energy")
     integrate = dynamics.simulate
     spent = {}
 
@@ -52,30 +55,35 @@ def main():
         SPENT.update(callbacks=0.0, energy=0.0)
         t0 = time.perf_counter()
         n = integrate(*args, **kwargs)
-        spent.update(SPENT, wall=time.perf_counter() - t0)
+        spent.update(wall=time.perf_counter() - t0,
+                     callbacks=SPENT["callbacks"])
         return n
 
     release.simulate = measured
     blade = default_blade()
     configs = {name: resolved(blade, config) for name, config in
                load_configurations().items() if name in NAMES}
-    print("config       steps/period  release [s]  integration [s]  "
-          "simulated [s]  real-time factor  callbacks  energy record")
+    print("config      force [N]  steps/period  release [s]  integration "
+          "[s]  simulated [s]  real-time factor  callbacks  energy record")
     for name in NAMES:
-        for steps in (200, 100):
-            best = None
-            for _ in range(args.repeat):
-                result = release.release_test(blade, configs[name],
-                                              math.radians(12), 150.0,
-                                              steps_per_period=steps)
-                if best is None or spent["wall"] < best[1]["wall"]:
-                    best = (result, dict(spent))
-            result, s = best
-            sim = result.time[-1]
-            print(f"{name:12s} {steps:12d} {result.wall_time:12.2f} "
-                  f"{s['wall']:16.2f} {sim:14.3f} {sim / s['wall']:17.2f} "
-                  f"{100 * s['callbacks'] / s['wall']:9.0f} % "
-                  f"{100 * s['energy'] / s['wall']:12.0f} %", flush=True)
+        for force in (150.0, 1000.0):
+            for steps in (200, 100):
+                best = None
+                for _ in range(args.repeat):
+                    result = release.release_test(blade, configs[name],
+                                                  math.radians(12), force,
+                                                  steps_per_period=steps)
+                    spent["energy"] = SPENT["energy"]
+                    if best is None or spent["wall"] < best[1]["wall"]:
+                        best = (result, dict(spent))
+                result, s = best
+                sim = result.time[-1]
+                print(f"{name:11s} {force:9.0f} {steps:13d} "
+                      f"{result.wall_time:12.2f} {s['wall']:16.2f} "
+                      f"{sim:14.3f} {sim / s['wall']:17.2f} "
+                      f"{100 * s['callbacks'] / s['wall']:9.0f} % "
+                      f"{100 * s['energy'] / s['wall']:12.1f} %",
+                      flush=True)
 
 
 if __name__ == "__main__":

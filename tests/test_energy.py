@@ -159,3 +159,37 @@ def test_release_energy_residual_is_small_and_second_order():
     # the balance's friction work is the one the release test reports
     assert d["friction"] == pytest.approx(runs[1].friction_work[-1],
                                           rel=1e-9)
+
+
+def test_energies_left_to_the_sensors_equal_the_direct_ones(undamped):
+    # along a time integration the balance takes the strain energy from
+    # Exudyn's sensors and the joint energy from the root's committed
+    # states after the run; the same numbers as asking Exudyn at each step
+    # (up to the order of the sums); blade with a tension-centre offset,
+    # so the axial springs are in it
+    t = undamped.structure
+    blade = undamped.replace(structure=dataclasses.replace(
+        t, tc_offset=np.full_like(t.r, 0.005)))
+    model = build_model(blade, load_configurations()["Mod"], None,
+                        math.radians(10), 9)
+    assert model.tension_springs
+    model.solve_static()
+    model.set_tip_force([0.0, 300.0, 0.0])
+    model.solve_static()
+    model.set_tip_force([0.0, 0.0, 0.0])
+    balance = EnergyBalance(model)
+    direct = []
+
+    def both(model, t):
+        balance.record(model, t)
+        direct.append((balance.strain_energy(), balance.joint_energy()))
+    balance.record()
+    direct.append((balance.strain_energy(), balance.joint_energy()))
+    model.post_step_hooks.append(both)
+    simulate(model, 0.1, 0.25 / 100)
+    a = balance.arrays()
+    strain, joint = np.array(direct).T
+    assert len(a["time"]) == len(strain) > 30
+    assert np.isfinite(a["strain"]).all() and np.ptp(a["joint"]) > 0
+    assert np.allclose(a["strain"], strain, rtol=1e-12, atol=0)
+    assert np.allclose(a["joint"], joint, rtol=1e-12, atol=0)

@@ -3,6 +3,7 @@ the linearization for Lin (paper Fig. 13), the energy of the deflected
 state, the relaxed trim, the window of the motion's own periods, the record
 until decay, and relations between the configurations that a wrong model
 breaks."""
+import contextlib
 import csv
 import math
 
@@ -14,6 +15,7 @@ from rotorlag.analysis.lin2 import lag_mode
 from rotorlag.analysis.lin2 import resolved
 from rotorlag.analysis.release import release_test
 from rotorlag.analysis.trim import hover_trim
+from userfunctions.batched import BatchedLoads
 
 
 @pytest.fixture(scope="module")
@@ -394,3 +396,25 @@ def test_recorded_shape_and_animation(blade, configs, tmp_path):
     path = animate_release(result, tmp_path / "blade.gif", frames=12)
     frames = sum(1 for _ in ImageSequence.Iterator(Image.open(path)))
     assert frames == 12
+
+
+def test_reused_load_jacobian_moves_results_by_the_newton_tolerance(
+        blade, configs, monkeypatch):
+    # the time integration keeps the Jacobian of the airloads and rotating-
+    # frame loads between steps (userfunctions.batched.reused_jacobian); it
+    # changes how fast Newton converges, not where: against derivatives
+    # fresh at every request, at the point where the reuse saves most (20
+    # deg, 1000 N: Newton takes about 5 iterations a step), measured 7e-7
+    # (frequency) and 3e-5 (damping) relative
+    config = configs["Lin"]
+    run = lambda: release_test(blade, config, math.radians(20), 1000.0,
+                               periods=1.5, steps_per_period=100)
+    reused = run()
+    monkeypatch.setattr(BatchedLoads, "reused_jacobian",
+                        lambda self: contextlib.nullcontext())
+    fresh = run()
+    for key, tol in (("frequency_hz", 1e-5), ("damping_ratio", 1e-3)):
+        assert reused.identified[key] == pytest.approx(
+            fresh.identified[key], rel=tol)
+    assert reused.identified["frequency_hz"] != fresh.identified[
+        "frequency_hz"]                        # the reuse was in effect

@@ -5,6 +5,8 @@ central-difference perturbations (instead of Exudyn calling the force
 function twice per coordinate)."""
 from __future__ import annotations
 
+import contextlib
+
 import numpy as np
 
 #: Central-difference step of the Jacobian (coordinates are O(1) rad or m).
@@ -22,7 +24,11 @@ class BatchedLoads:
     """
 
     calls = 0
+    refreshed = 0               # derivatives computed (Jacobian requests)
     bandwidth = None            # None: dense (every coordinate on its own)
+    reuse = False               # see :meth:`reused_jacobian`
+    _derivatives = None
+    _jacobian_time = None
 
     def forces(self, q, q_t):
         raise NotImplementedError
@@ -97,8 +103,27 @@ class BatchedLoads:
         """Exudyn's Jacobian of the left-hand side: the forces are on the
         right, so ``-(fODE2 df/dq + fODE2_t df/dq_t)``."""
         self.calls += 1
-        d_q, d_v = self.derivatives(q, q_t)
+        if not (self.reuse and self._derivatives is not None
+                and t != self._jacobian_time):
+            self._derivatives = self.derivatives(q, q_t)
+            self.refreshed += 1
+        self._jacobian_time = t
+        d_q, d_v = self._derivatives
         return -(fODE2 * d_q + fODE2_t * d_v)
+
+    @contextlib.contextmanager
+    def reused_jacobian(self):
+        """Within: the derivatives of the loads are kept from one Jacobian
+        request to the next, and recomputed only when Newton asks twice in
+        the same step (it then converges badly). For a time integration,
+        whose steps move the state little: the Jacobian decides how fast
+        Newton converges, not where (the residual is exact), and Exudyn
+        recomputes the beams' part itself."""
+        self.reuse, self._derivatives = True, None
+        try:
+            yield
+        finally:
+            self.reuse, self._derivatives = False, None
 
 
 class SummedLoads(BatchedLoads):

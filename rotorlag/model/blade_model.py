@@ -34,7 +34,8 @@ from exudyn.itemInterface import (LoadForceVector, MarkerBodyPosition,
                                   NodeRigidBodyRxyz,
                                   ObjectBeamGeometricallyExact,
                                   ObjectConnectorSpringDamper,
-                                  ObjectGenericODE2, ObjectRigidBody)
+                                  ObjectGenericODE2, ObjectRigidBody,
+                                  SensorBody, SensorObject)
 
 from userfunctions import RotatingFrameLoads
 from userfunctions.aero import AeroLoads
@@ -96,6 +97,7 @@ def residual_floor(mesh):
 def _simulation_settings(absolute_tolerance, tolerance=STATIC_TOLERANCE):
     ss = exu.SimulationSettings()
     ss.solution.file.write = False
+    ss.solution.sensors.writePeriod = 0.0      # every step (strain sensors)
     ss.show.computationTime = False
     ss.show.statistics = False
     ss.staticSolver.verboseMode = 0
@@ -162,8 +164,10 @@ class BladeModel:
         self._add_nodes_and_beams()
         self._add_bodies()
         self._add_tension_springs()
+        self._add_strain_sensors()
         self._add_tip_load()
         self.post_step_hooks = []
+        self.integrating = False        # inside a time integration
         self.mbs.SetPostStepUserFunction(self._post_step)
         self.root_joint = self.root.attach(self)
         self.mbs.Assemble()
@@ -271,6 +275,27 @@ class BladeModel:
                 ObjectConnectorSpringDamper(
                     markerNumbers=markers, referenceLength=length,
                     stiffness=stiffness, damping=0.0)), stiffness, length))
+
+    def _add_strain_sensors(self):
+        """Sensors of the section force and moment of every beam (at its
+        centre, where Exudyn's element is integrated) and of the length of
+        every tension spring, stored inside Exudyn at every step (sensor
+        write period 0): the strain energy along a time integration without
+        a Python call per element and step
+        (:meth:`rotorlag.model.energy.EnergyBalance.arrays`)."""
+        out = exu.OutputVariableType
+        stored = {"writeToFile": False, "storeInternal": True}
+
+        def beam_sensor(beam, kind):
+            return self.mbs.AddSensor(SensorBody(
+                bodyNumber=beam, localPosition=[0.0, 0.0, 0.0],
+                outputVariableType=kind, **stored))
+        self.strain_sensors = {
+            "force": [beam_sensor(b, out.ForceLocal) for b in self.beams],
+            "torque": [beam_sensor(b, out.TorqueLocal) for b in self.beams],
+            "distance": [self.mbs.AddSensor(SensorObject(
+                objectNumber=spring, outputVariableType=out.Distance,
+                **stored)) for spring, _, _ in self.tension_springs]}
 
     def _add_bodies(self):
         mesh = self.mesh
@@ -385,6 +410,8 @@ class BladeModel:
             nodeNumbers=self.nodes, stiffnessMatrix=stiffness,
             dampingMatrix=damping, forceVector=force, forceUserFunction=self.rotating_loads,
             jacobianUserFunction=self.rotating_loads.jacobian))
+        #: the user function of the rotating frame's ObjectGenericODE2
+        self.loads = self.rotating_loads
 
     def _add_airloads(self, settings):
         segments = make_segments(self.blade, settings)
@@ -416,7 +443,7 @@ class BladeModel:
             node_a, node_b, xi, offset, chord_angle, self.rotor_speed,
             settings.density)
         # one user function for the rotating-frame loads and the airloads
-        loads = SummedLoads(self.rotating_loads, self.airloads)
+        self.loads = loads = SummedLoads(self.rotating_loads, self.airloads)
         self.mbs.SetObjectParameter(self.rotating_frame, "forceUserFunction",
                                     loads)
         self.mbs.SetObjectParameter(self.rotating_frame,

@@ -48,8 +48,11 @@ def simulate(model, end_time, step, spectral_radius=0.9,
     if record is not None:
         added.append(record)
     hooks.extend(added)
+    model.integrating = True
     try:
-        model.mbs.SolveDynamic(ss, showHints=False, showCausingItems=False)
+        with model.loads.reused_jacobian():
+            model.mbs.SolveDynamic(ss, showHints=False,
+                                   showCausingItems=False)
     except exu.SolverError as err:
         reached = model.mbs.systemData.GetTime()
         raise exu.SolverError(
@@ -58,6 +61,7 @@ def simulate(model, end_time, step, spectral_radius=0.9,
             f"and relative tolerance {tolerance:g}; a smaller step (more "
             f"steps a period) or a smaller tip force may help") from None
     finally:
+        model.integrating = False
         for hook in added:
             hooks.remove(hook)
     return n

@@ -80,6 +80,7 @@ class EnergyBalance:
         self.steady_airload = (model.airloads.forces(q0, np.zeros(self.n))
                                if model.airloads is not None
                                else np.zeros(self.n))
+        self.history_start = model.root.history_length()
         self.rows = []
 
     def _state(self):
@@ -92,6 +93,12 @@ class EnergyBalance:
         """Kinetic, strain, centrifugal and joint energy [J] now (``state``:
         the ODE2 coordinates and velocities, default read from Exudyn)."""
         q, q_t = self._state() if state is None else state
+        kinetic, centrifugal = self._rigid_body_energies(q, q_t)
+        return {"kinetic": kinetic, "strain": self.strain_energy(),
+                "centrifugal": centrifugal,
+                "joint": self.joint_energy()}
+
+    def _rigid_body_energies(self, q, q_t):
         if compiled.AVAILABLE:
             kinetic, centrifugal = compiled.rigid_body_energies(
                 q, q_t, self.reference_positions, self.reference_rotations,
@@ -99,9 +106,7 @@ class EnergyBalance:
                 self.model.rotor_speed)
         else:
             kinetic, centrifugal = self.rigid_body_energies(q, q_t)
-        return {"kinetic": float(kinetic), "strain": self.strain_energy(),
-                "centrifugal": float(centrifugal),
-                "joint": self.joint_energy()}
+        return float(kinetic), float(centrifugal)
 
     def rigid_body_energies(self, q, q_t):
         """Kinetic energy and centrifugal potential [J] at ``q, q_t`` (the
@@ -127,19 +132,48 @@ class EnergyBalance:
         return kinetic, centrifugal
 
     def strain_energy(self):
-        """Strain energy of the beam elements [J]."""
+        """Strain energy of the beam elements and tension springs [J]
+        now."""
         mbs, out = self.model.mbs, exu.OutputVariableType
         loads = np.array([
             [*mbs.GetObjectOutputBody(beam, out.ForceLocal, [0.0, 0.0, 0.0]),
              *mbs.GetObjectOutputBody(beam, out.TorqueLocal, [0.0, 0.0, 0.0])]
             for beam in self.model.beams])
-        beams = float(0.5 * self.lengths @ np.sum(loads**2 * self.compliance,
-                                                   axis=1))
-        springs = 0.0
-        for spring, k, length in self.model.tension_springs:
-            stretch = mbs.GetObjectOutput(spring, out.Distance) - length
-            springs += 0.5 * k * stretch**2
-        return beams + springs
+        distance = np.array([mbs.GetObjectOutput(spring, out.Distance)
+                             for spring, _, _ in self.model.tension_springs])
+        return float(self._strain_energies(loads[None], distance[None])[0])
+
+    def _strain_energies(self, loads, distance):
+        """Strain energies [J] from section loads (n, beams, 6) and spring
+        lengths (n, springs)."""
+        beams = 0.5 * np.sum(loads**2 * self.compliance, axis=2) @ self.lengths
+        for j, (_, k, length) in enumerate(self.model.tension_springs):
+            beams = beams + 0.5 * k * (distance[:, j] - length)**2
+        return beams
+
+    def _recorded_strain(self, times):
+        """Strain energies at ``times``, steps of the last time integration,
+        from the model's strain sensors."""
+        mbs, sensors = self.model.mbs, self.model.strain_sensors
+        data = {kind: [np.asarray(mbs.GetSensorStoredData(s))
+                       for s in numbers] for kind, numbers in sensors.items()}
+        time = data["force"][0][:, 0]
+        loads = np.stack([np.hstack([f[:, 1:], m[:, 1:]]) for f, m in
+                          zip(data["force"], data["torque"])], axis=1)
+        distance = np.array([d[:, 1] for d in data["distance"]]).T \
+            .reshape(len(time), -1)
+        return _at(times, time, self._strain_energies(loads, distance),
+                   "strain")
+
+    def _recorded_joint(self, times):
+        """Joint energies at ``times``, from the root's committed states
+        since this balance began (zero without a free joint)."""
+        root = self.model.root
+        if not root.free_joint:
+            return np.zeros(len(times))
+        rec = root.records(self.history_start)
+        return _at(times, rec.get("time", []), root.joint_energies(
+            rec["angle"], rec["sliders"]) if rec else [], "joint")
 
     def joint_energy(self):
         """Energy in the joint spring and the slider springs [J]."""
@@ -160,15 +194,39 @@ class EnergyBalance:
         return float(self.model.root.friction_work().sum())
 
     def record(self, model=None, t=0.0):
+        """Append the energies, powers and friction work now. Inside a time
+        integration (``model.integrating``) the strain and joint energies
+        are left to :meth:`arrays`, which takes those of the same steps from
+        the model's strain sensors and the root's committed states (the
+        same numbers, without Python calls into Exudyn per element and
+        step)."""
         state = self._state()
-        e = self.energies(state)
+        if self.model.integrating:
+            kinetic, centrifugal = self._rigid_body_energies(*state)
+            e = {"kinetic": kinetic, "strain": np.nan,
+                 "centrifugal": centrifugal, "joint": np.nan}
+        else:
+            e = self.energies(state)
         self.rows.append((float(t), *(e[k] for k in ENERGIES),
                           *self.powers(state), self.friction_work()))
+
+    def _filled(self):
+        """The rows as an array, the energies left to it filled in."""
+        data = np.array(self.rows)
+        pending = np.isnan(data[:, 1 + ENERGIES.index("strain")])
+        if pending.any():
+            times = data[pending, 0]
+            data[pending, 1 + ENERGIES.index("strain")] = \
+                self._recorded_strain(times)
+            data[pending, 1 + ENERGIES.index("joint")] = \
+                self._recorded_joint(times)
+            self.rows = [tuple(row) for row in data]
+        return data
 
     def arrays(self):
         """Time, energies, works (cumulative from the first record) and the
         residual, as a dict of arrays."""
-        data = np.array(self.rows)
+        data = self._filled()
         t = data[:, 0]
         out = {"time": t}
         for i, name in enumerate(ENERGIES):
@@ -213,3 +271,16 @@ class EnergyBalance:
             out["max_abs_residual_share"] = (out["max_abs_residual_j"]
                                              / reference)
         return out
+
+
+def _at(times, source_times, values, name):
+    """``values`` at ``times`` (exactly those of ``source_times``; the
+    last entry where a time repeats)."""
+    index = {t: i for i, t in enumerate(source_times)}
+    missing = [t for t in times if t not in index]
+    if missing:
+        raise RuntimeError(
+            f"energy balance: no {name} energy recorded at t = "
+            f"{missing[0]:.6g} s ({len(missing)} steps): its rows come from "
+            f"an earlier time integration (call arrays() after each)")
+    return values[[index[t] for t in times]]

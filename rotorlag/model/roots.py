@@ -100,6 +100,12 @@ class Root:
         """Energy stored in the joint spring and slider springs [J]."""
         return 0.0
 
+    def joint_energies(self, angle, sliders):
+        """Energy stored in the joint spring and slider springs [J] at
+        joint angles ``angle`` (n,) [rad] with slider angles ``sliders``
+        (n, N) [rad], e.g. the committed states of :meth:`records`."""
+        return np.zeros(len(angle))
+
     def soft_region(self):
         """The bound of the spring's soft region [rad] (its transition
         angle), None without a nonlinear spring."""
@@ -315,13 +321,17 @@ class JointRoot(_PivotRoot):
                 "sticking": np.array(sticking), "work": np.array(work)}
 
     def joint_energy(self, model):
-        angle = self.angle(model)
+        return float(self.joint_energies(
+            np.array([self.angle(model)]), self.torque.sliders[None])[0])
+
+    def joint_energies(self, angle, sliders):
         torque = self.torque
-        energy = float(torque.spring.energy(angle)) \
-            if torque.spring is not None else 0.0
+        energy = (torque.spring.energy(angle) if torque.spring is not None
+                  else np.zeros_like(angle))
         if torque.friction is not None:
             k = np.asarray(torque.friction.k)
-            energy += float(0.5 * np.sum(k * (angle - torque.sliders)**2))
+            energy = energy + 0.5 * np.sum(
+                k * (angle[:, None] - sliders)**2, axis=1)
         return energy
 
     def soft_region(self):
