@@ -13,7 +13,7 @@ import pytest
 from rotorlag.inputs.configurations import NAMES
 from rotorlag.analysis.lin2 import lag_mode
 from rotorlag.analysis.lin2 import resolved
-from rotorlag.analysis.release import release_test
+from rotorlag.analysis.release import release_test, trim_reference
 from rotorlag.analysis.trim import hover_trim
 from userfunctions.batched import BatchedLoads
 
@@ -418,3 +418,27 @@ def test_reused_load_jacobian_moves_results_by_the_newton_tolerance(
             fresh.identified[key], rel=tol)
     assert reused.identified["frequency_hz"] != fresh.identified[
         "frequency_hz"]                        # the reuse was in effect
+
+
+@pytest.mark.parametrize("name", ["Lin", "Mod"])
+def test_a_shared_trim_gives_the_release_of_its_own_trim(blade, configs,
+                                                         name):
+    # the study trims a configuration once per collective and runs every
+    # force from it (analysis.release.trim_reference): each release equals
+    # the one that trims for itself, to the bit, also after another force
+    # ran from the same reference (the friction state is restored too)
+    config = configs[name]
+    reference = trim_reference(blade, config, math.radians(14))
+    kwargs = dict(periods=1.5, steps_per_period=60)
+    release_test(blade, config, math.radians(14), -400.0, trimmed=reference,
+                 **kwargs)
+    shared = release_test(blade, config, math.radians(14), 1000.0,
+                          trimmed=reference, **kwargs).to_dict()
+    own = release_test(blade, config, math.radians(14), 1000.0,
+                       **kwargs).to_dict()
+    for key in ("frequency_hz", "damping_ratio", "friction_work_ratio",
+                "potential_energy_j", "trim"):
+        assert shared[key] == own[key]
+    with pytest.raises(ValueError, match="trimmed"):
+        release_test(blade, config, math.radians(12), 150.0,
+                     trimmed=reference)

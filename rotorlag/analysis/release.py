@@ -322,12 +322,79 @@ def locked_lag_mode(blade, config, model, n_elements=9):
     return lag_mode_of(locked)
 
 
+@dataclass
+class Trimmed:
+    """A configuration trimmed in hover at a collective, with its locked-
+    joint reference: what the release tests of every tip force from that
+    trim share (:func:`trim_reference`). :meth:`model` gives a new model in
+    the trimmed state."""
+
+    blade: object
+    config: object
+    collective: float           # [rad]
+    n_elements: int
+    aero: AeroSettings
+    trim_state: str
+    trim: dict                  # TrimResult.to_dict()
+    linearized: dict            # the locked lag mode (locked_lag_mode)
+    coordinates: np.ndarray     # ODE2 coordinates of the trim
+    inflow_ratio: float
+    root_state: dict            # Root.state()
+
+    def model(self):
+        """A new model of the configuration in the trimmed state (the
+        same coordinates, inflow and root state: the release tests from it
+        equal those from the trimmed model itself)."""
+        model = build_model(self.blade, self.config, None, self.collective,
+                            self.n_elements, aero=self.aero)
+        model.set_inflow(self.inflow_ratio)
+        for configuration in (exu.ConfigurationType.Initial,
+                              exu.ConfigurationType.Current):
+            model.mbs.systemData.SetODE2Coordinates(
+                self.coordinates, configuration=configuration)
+        model.root.restore(self.root_state)
+        model.solved = True
+        return model
+
+    def fits(self, blade, config, collective, n_elements, dynamic_inflow,
+             trim_state):
+        return (blade is self.blade and config is self.config
+                and collective == self.collective
+                and n_elements == self.n_elements
+                and dynamic_inflow == self.aero.dynamic_inflow
+                and trim_state == self.trim_state)
+
+
+def trim_reference(blade, config, collective, n_elements=9,
+                   dynamic_inflow=False, trim_state="relaxed"):
+    """The hover trim of ``config`` for ``blade`` at ``collective`` [rad]
+    and its locked lag mode, as a :class:`Trimmed`."""
+    if trim_state not in TRIM_STATES:
+        raise InputError.of("trim_state", trim_state,
+                            f"expected one of {', '.join(TRIM_STATES)}")
+    aero = AeroSettings(dynamic_inflow=dynamic_inflow)
+    model = build_model(blade, config, None, collective, n_elements,
+                        aero=aero)
+    trim = hover_trim(blade, collective, model=model, trim_state=trim_state)
+    trim_data = trim.to_dict()
+    trim_data["rotor_speed_rad_s"] = model.rotor_speed
+    trim_data["trim_state"] = trim_state
+    return Trimmed(
+        blade=blade, config=config, collective=collective,
+        n_elements=n_elements, aero=aero, trim_state=trim_state,
+        trim=trim_data,
+        linearized=locked_lag_mode(blade, config, model, n_elements),
+        coordinates=np.array(model.mbs.systemData.GetODE2Coordinates(
+            configuration=exu.ConfigurationType.Initial)),
+        inflow_ratio=model.inflow_ratio, root_state=model.root.state())
+
+
 def release_test(blade, config, collective, force, periods=3.0,
                  step=None, n_elements=9, dynamic_inflow=False,
                  load_steps=10, tolerance=DYNAMIC_TOLERANCE,
                  spectral_radius=0.9, steps_per_period=STEPS_PER_PERIOD,
                  decay_periods=None, decay_amplitude=DECAY_AMPLITUDE,
-                 trim_state="relaxed", record_shape=False):
+                 trim_state="relaxed", record_shape=False, trimmed=None):
     """Run the release test; returns a :class:`ReleaseResult`.
 
     ``collective`` [rad], ``force`` [N] (in-plane, lead positive),
@@ -343,6 +410,8 @@ def release_test(blade, config, collective, force, periods=3.0,
     ``steps_per_period``), ``tolerance`` the Newton relative tolerance,
     ``spectral_radius`` of generalized-alpha and ``trim_state`` the state
     of a frictional root at the trim (:data:`rotorlag.physics.friction.TRIM_STATES`).
+    ``trimmed``: the :func:`trim_reference` of these inputs, shared by the
+    release tests of several forces (default: trimmed here).
     """
     check_periods(periods)
     check_collective_deg(math.degrees(collective))
@@ -356,15 +425,17 @@ def release_test(blade, config, collective, force, periods=3.0,
         raise InputError.of("step", step, "expected a positive time step "
                             "[s]")
     check_steps(steps_per_period)
-    if trim_state not in TRIM_STATES:
-        raise InputError.of("trim_state", trim_state,
-                            f"expected one of {', '.join(TRIM_STATES)}")
-    aero = AeroSettings(dynamic_inflow=dynamic_inflow)
     start = time.perf_counter()
-    model = build_model(blade, config, None, collective, n_elements,
-                        aero=aero)
-    trim = hover_trim(blade, collective, model=model, trim_state=trim_state)
-    linearized = locked_lag_mode(blade, config, model, n_elements)
+    if trimmed is None:
+        trimmed = trim_reference(blade, config, collective, n_elements,
+                                 dynamic_inflow, trim_state)
+    elif not trimmed.fits(blade, config, collective, n_elements,
+                          dynamic_inflow, trim_state):
+        raise ValueError("trimmed: the trim reference of other inputs "
+                         "(blade, configuration, collective, elements, "
+                         "inflow or trim state)")
+    model = trimmed.model()
+    linearized = trimmed.linearized
     locked_period = 1.0 / linearized["frequency_hz"]
     if step is None:
         step = locked_period / steps_per_period
@@ -463,9 +534,6 @@ def release_test(blade, config, collective, force, periods=3.0,
     inside = t <= stop["window"] + 0.5 * step
     identified = identify(t[inside], tip[inside, 1], from_rest=True)
     arrays = balance.arrays()
-    trim_data = trim.to_dict()
-    trim_data["rotor_speed_rad_s"] = model.rotor_speed
-    trim_data["trim_state"] = trim_state
     amplitudes = swings.amplitudes()
     decay = None
     if decay_periods is not None:
@@ -480,7 +548,7 @@ def release_test(blade, config, collective, force, periods=3.0,
         identified=identified, linearized=linearized,
         potential_energy=energy, stored_energy=energy - loading_friction,
         period=swings.period(), step=step,
-        wall_time=time.perf_counter() - start, trim=trim_data,
+        wall_time=time.perf_counter() - start, trim=dict(trimmed.trim),
         soft_region=root.soft_region(),
         energy=arrays, energy_balance=balance.summary(energy, arrays),
         window=float(t[inside][-1]), slider_work=slider_work,

@@ -91,6 +91,14 @@ class Root:
         """Number of committed states recorded so far."""
         return 0
 
+    def state(self):
+        """The root's own path-dependent state (copies), for
+        :meth:`restore` on another model of the same root."""
+        return {}
+
+    def restore(self, state):
+        """Take over a :meth:`state`."""
+
     def records(self, start=0):
         """Committed states from entry ``start`` on as arrays (see
         :meth:`JointRoot.records`); empty without a joint."""
@@ -307,6 +315,15 @@ class JointRoot(_PivotRoot):
 
     def history_length(self):
         return len(self.history)
+
+    def state(self):
+        t = self.torque
+        return {name: getattr(t, name).copy()
+                for name in ("sliders", "work", "sticking", "slip")}
+
+    def restore(self, state):
+        for name, value in state.items():
+            setattr(self.torque, name, value.copy())
 
     def records(self, start=0):
         """Committed states from entry ``start`` on as arrays: ``time`` [s]

@@ -21,7 +21,7 @@ import traceback
 
 import numpy as np
 
-from rotorlag.analysis.release import release_test
+from rotorlag.analysis.release import release_test, trim_reference
 from rotorlag.errors import StudyError
 
 
@@ -46,35 +46,49 @@ def now():
         timespec="seconds")
 
 
-def run_point(task):
-    """Run one point (in a worker): the release test, its record; any
-    exception becomes a record with status ``failed``. ``task`` is
-    ``(inputs, blade, config)``."""
-    inputs, blade, config = task
-    start = time.perf_counter()
-    record = {"inputs": inputs, "status": "ok", "result": None,
-              "error": None, "traceback": None}
-    with SOLVE_LOCK:
-        try:
-            result = release_test(
-                blade, config, math.radians(inputs["collective_deg"]),
-                inputs["force_n"], periods=inputs["periods"],
-                steps_per_period=inputs["steps_per_period"],
-                n_elements=inputs["n_elements"],
-                dynamic_inflow=inputs.get("dynamic_inflow", False),
-                trim_state=inputs["trim_state"],
-                decay_periods=inputs["decay_periods"])
-            record["result"] = jsonable(result.to_dict())
-        except Exception as err:
-            if INTERRUPTED.is_set():      # Ctrl-C inside an Exudyn callback
-                raise KeyboardInterrupt from None
-            record.update(status="failed",
-                          error=f"{type(err).__name__}: {err}",
-                          traceback=traceback.format_exc())
-    record["wall_time_s"] = time.perf_counter() - start
-    record["worker"] = f"{socket.gethostname()}:{os.getpid()}"
-    record["finished"] = now()
-    return record
+def run_points(task):
+    """Run the points of one configuration and collective (in a worker):
+    the trim once (:func:`rotorlag.analysis.release.trim_reference`), then
+    the release test of each force from it; returns their records. Any
+    exception becomes the record of its point with status ``failed`` (a
+    failed trim fails the point that tried it; the next one tries again).
+    ``task`` is ``(inputs of each point, blade, config)``."""
+    inputs_list, blade, config = task
+    reference = None
+    records = []
+    for inputs in inputs_list:
+        start = time.perf_counter()
+        record = {"inputs": inputs, "status": "ok", "result": None,
+                  "error": None, "traceback": None}
+        collective = math.radians(inputs["collective_deg"])
+        with SOLVE_LOCK:
+            try:
+                if reference is None:
+                    reference = trim_reference(
+                        blade, config, collective, inputs["n_elements"],
+                        inputs.get("dynamic_inflow", False),
+                        inputs["trim_state"])
+                result = release_test(
+                    blade, config, collective, inputs["force_n"],
+                    periods=inputs["periods"],
+                    steps_per_period=inputs["steps_per_period"],
+                    n_elements=inputs["n_elements"],
+                    dynamic_inflow=inputs.get("dynamic_inflow", False),
+                    trim_state=inputs["trim_state"],
+                    decay_periods=inputs["decay_periods"],
+                    trimmed=reference)
+                record["result"] = jsonable(result.to_dict())
+            except Exception as err:
+                if INTERRUPTED.is_set():  # Ctrl-C inside an Exudyn callback
+                    raise KeyboardInterrupt from None
+                record.update(status="failed",
+                              error=f"{type(err).__name__}: {err}",
+                              traceback=traceback.format_exc())
+        record["wall_time_s"] = time.perf_counter() - start
+        record["worker"] = f"{socket.gethostname()}:{os.getpid()}"
+        record["finished"] = now()
+        records.append(record)
+    return records
 
 
 def failed_record(inputs, err):
@@ -100,6 +114,7 @@ class Pool:
     def __init__(self, workers, scheduler):
         self.client = None
         self.executor = None
+        self.queued, self.futures = [], {}
         if scheduler:
             try:
                 import distributed
@@ -128,19 +143,26 @@ class Pool:
         else:
             self.description = "in this process"
 
-    def results(self, tasks):
-        """Yield (task, record) as the points finish."""
-        if self.executor is None:
-            for task in tasks:
-                yield task, run_point(task)
-            return
-        futures = {self.executor.submit(run_point, task): task
-                   for task in tasks}
-        for future in concurrent.futures.as_completed(futures):
-            task = futures.pop(future)
+    def submit(self, tasks):
+        """Start ``tasks`` (:func:`run_points`; in this process they run
+        in :meth:`results`)."""
+        for task in tasks:
+            if self.executor is None:
+                self.queued.append(task)
+            else:
+                self.futures[self.executor.submit(run_points, task)] = task
+
+    def results(self):
+        """Yield (task, records of its points) of the submitted tasks as
+        they finish."""
+        while self.queued:
+            task = self.queued.pop(0)
+            yield task, run_points(task)
+        for future in concurrent.futures.as_completed(list(self.futures)):
+            task = self.futures.pop(future)
             err = future.exception()
-            yield task, (failed_record(task[0], err) if err is not None
-                         else future.result())
+            yield task, ([failed_record(inputs, err) for inputs in task[0]]
+                         if err is not None else future.result())
 
     def close(self, abort=False):
         if self.client is not None:

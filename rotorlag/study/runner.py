@@ -20,6 +20,7 @@ factor, once, in the parent; kept in ``study.json``), :func:`dispatch`
 from __future__ import annotations
 
 import dataclasses
+import functools
 import itertools
 import json
 import os
@@ -188,15 +189,18 @@ def open_directory(out, settings, points, restart):
     return runs, done
 
 
-def resolve_factors(blade, selected, points, settings, n_elements):
-    """Lin2's ``"auto"`` factors, once, before dispatch (those of an earlier
-    run from ``settings``, new ones stored there): (configurations with
-    numbers, {name: error} of the factors that failed)."""
+def resolve_factors(blade, selected, points, settings, n_elements,
+                    compute=True):
+    """Lin2's ``"auto"`` factors, once, in the parent (those of an earlier
+    run from ``settings``, new ones stored there; without ``compute`` the
+    configurations that need a new one keep ``"auto"``): (configurations
+    with numbers, {name: error} of the factors that failed)."""
     resolved, errors = {}, {}
     for name, cfg in selected.items():
         if cfg.root_lag_factor == "auto":
             factor = settings["root_lag_factors"].get(name)
-            if factor is None and any(p.config == name for p in points):
+            if factor is None and compute and any(p.config == name
+                                                  for p in points):
                 try:
                     factor = lin2.lin2_factor(blade, cfg, n_elements)
                 except Exception as err:
@@ -226,27 +230,44 @@ def _warn_other_code(study_file, runs, code, kept):
 
 
 def plan(points, done, resolved, factor_errors, blade, settings):
-    """The points to run: drop the kept records whose inputs differ from
-    what this run would compute; (pending points, their tasks for the
-    executor; the points of a failed Lin2 factor get no task)."""
+    """The points to run of the configurations in ``resolved`` with a
+    numeric factor: drop the kept records whose inputs differ from what
+    this run would compute; (pending points, their tasks for the executor:
+    one a configuration and collective, whose forces share the trim; the
+    points of a failed Lin2 factor get no task)."""
+    ready = {name for name, cfg in resolved.items()
+             if cfg.root_lag_factor != "auto"}
+    points = [p for p in points if p.config in ready]
     for name in list(done):
         inp = done[name]["inputs"]
         point = Point(inp["config"], inp["collective_deg"], inp["force_n"])
-        if inp != point_inputs(point, resolved[point.config], settings):
+        if point.config in ready and inp != point_inputs(
+                point, resolved[point.config], settings):
             del done[name]
     pending = [p for p in points if p.name not in done]
-    tasks = [(point_inputs(p, resolved[p.config], settings), blade,
-              resolved[p.config]) for p in pending
-             if p.config not in factor_errors]
+    groups = {}
+    for p in pending:
+        if p.config not in factor_errors:
+            groups.setdefault((p.config, p.collective_deg), []).append(
+                point_inputs(p, resolved[p.config], settings))
+    tasks = [(inputs, blade, resolved[config])
+             for (config, _), inputs in groups.items()]
+    # the longest first (records until decay), so that no worker runs the
+    # last long task alone
+    tasks.sort(key=lambda task: task[0][0]["decay_periods"] is None)
     return pending, tasks
 
 
-def _write_study_file(out, settings, selected, collectives_deg, forces_n,
-                      runs, runner, to_run, kept):
+def _new_run(out, runs, runner, to_run, kept):
+    """This run's entry in the study file's runs."""
     code = code_version()
     _warn_other_code(out / "study.json", runs, code, kept)
     runs.append({"started": now(), "code": code, "runner": runner,
                  "points_to_run": to_run, "points_kept": kept})
+
+
+def _write_study_file(out, settings, selected, collectives_deg, forces_n,
+                      runs):
     write_atomic(out / "study.json", json.dumps(
         {"format": FORMAT, "settings": settings,
          "grid": {"configs": list(selected),
@@ -371,28 +392,45 @@ def run_study(out, configs=None, collectives_deg=None, forces_n=None, *,
         previous = signal.signal(signal.SIGINT, on_sigint)
     INTERRUPTED.clear()
     try:
-        resolved, factor_errors = resolve_factors(blade, selected, points,
-                                                  settings, n_elements)
-        pending, tasks = plan(points, done, resolved, factor_errors, blade,
-                              settings)
-        for name in set(records) - set(done):
-            del records[name]
-        if tasks and pool is None:
-            inline = scheduler is None and (workers == 1 or len(tasks) == 1)
+        # the points whose configuration needs a new Lin2 factor start
+        # later: the parent computes it while the workers run the others
+        resolved, _ = resolve_factors(blade, selected, points, settings,
+                                      n_elements, compute=False)
+        pending, tasks = plan(points, done, resolved, {}, blade, settings)
+        late = [p for p in points if p.name not in done
+                and resolved[p.config].root_lag_factor == "auto"]
+        if (tasks or late) and pool is None:
+            inline = scheduler is None and (
+                workers == 1 or len(tasks) + len(late) == 1)
             pool = Pool(1 if inline else workers, scheduler)
         runner = pool.description if pool is not None else ""
-        _write_study_file(out, settings, selected, collectives_deg, forces_n,
-                          runs, runner, len(pending), len(done))
-        progress_out = _Progress(out, len(points), len(done), len(pending),
-                                 runner, progress)
-        failures = [failed_record(point_inputs(p, resolved[p.config],
-                                               settings),
-                                  factor_errors[p.config])
-                    for p in pending if p.config in factor_errors]
-        results = pool.results(tasks) if tasks else ()
+        _new_run(out, runs, runner, len(pending) + len(late), len(done))
+        write = functools.partial(_write_study_file, out, settings, selected,
+                                  collectives_deg, forces_n, runs)
+        write()
+        progress_out = _Progress(out, len(points), len(done),
+                                 len(pending) + len(late), runner, progress)
+        failures = []
+        if pool is not None:
+            pool.submit(tasks)
+        if late:
+            resolved, factor_errors = resolve_factors(
+                blade, selected, points, settings, n_elements)
+            write()                                  # with the factors
+            _, tasks = plan(late, done, resolved, factor_errors, blade,
+                            settings)
+            pool.submit(tasks)
+            failures = [failed_record(point_inputs(p, resolved[p.config],
+                                                   settings),
+                                      factor_errors[p.config])
+                        for p in late if p.config in factor_errors]
+        for name in set(records) - set(done):
+            del records[name]
+        results = pool.results() if pool is not None else ()
         # as they finish: each point is on disk at once
         for record in itertools.chain(failures,
-                                      (record for _, record in results)):
+                                      (record for _, batch in results
+                                       for record in batch)):
             _store(out, record, records, state, len(points), progress_out)
         if pool is not None:
             pool.close()
