@@ -1,6 +1,7 @@
 """Study speed: wall time of the five-configuration study with 1 and 2
-local worker processes, per point and against the aim (the full default
-study, 130 points, in under 5 minutes on 2 cores).
+local worker processes, per point and against the aims of issue 14 (on 2
+cores: the full default study, 130 points, in at most 60 s, the quick one
+in at most 15 s).
 
     PYTHONPATH=. python3 benchmarks/bench_study.py            # --quick grid (30 points)
     PYTHONPATH=. python3 benchmarks/bench_study.py --full     # the 130-point default study
@@ -23,7 +24,7 @@ from pathlib import Path
 
 from rotorlag.study import run_study
 
-AIM = 300.0          # s, the full study on 2 cores
+AIM = {"full": 60.0, "quick": 15.0}         # s, on 2 cores
 
 
 def main():
@@ -43,7 +44,7 @@ def main():
             wall = time.perf_counter() - start
         times = [r["wall_time_s"] for r in records if r.get("wall_time_s")]
         grid = "full" if args.full else "quick"
-        ratio = f"{wall / AIM:.2f}x" if args.full else ""
+        ratio = f"{wall / AIM[grid]:.2f}x"
         print(f"{grid:6s} {workers:7d} {len(records):6d} {wall:9.1f} "
               f"{wall / len(records):13.2f} {statistics.median(times):20.2f} "
               f"{ratio:>7s}", flush=True)

@@ -129,3 +129,28 @@ def test_mode_shape_normalization(nominal):
     assert shape["lag"][0] == pytest.approx(0.0, abs=1e-9)   # clamped
     assert shape["imaginary_fraction"] < 0.05
     assert nominal.shape("flap1")["flap"][-1] == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("speed", [0.0, 1.0, 1.2])
+def test_reduced_eigenproblem_gives_the_lowest_modes(blade, speed):
+    # LinearSystem.reduced: the lowest undamped modes plus K^-1 D Phi span
+    # the lowest modes with Coriolis and structural damping; against the
+    # full eigenproblem of the 36-element blade in vacuo, the lowest 10
+    # modes: measured within 3e-8 (frequency, relative) and 2e-9 (damping
+    # ratio) at 0, 1 and 1.2 x the nominal speed
+    from rotorlag.model.blade_model import BladeModel
+    from rotorlag.physics.linear import LinearSystem
+    model = BladeModel(blade, speed * blade.rotor_speed, math.radians(10), 36)
+    model.solve_static()
+    system = LinearSystem.from_model(model)
+    full, shapes = system.modes()
+    reduced, reduced_shapes = system.modes(10)
+    assert system.reduced(10).mass.shape[0] == 60 < system.mass.shape[0]
+    assert np.allclose(np.abs(reduced), np.abs(full[:10]), rtol=1e-7)
+    assert np.allclose(-reduced.real / np.abs(reduced),
+                       -full[:10].real / np.abs(full[:10]), atol=1e-8)
+    # the same shapes (unit modal mass, up to a complex factor)
+    overlap = np.abs(np.sum(reduced_shapes.conj() * shapes[:, :10], 0))
+    norms = (np.linalg.norm(reduced_shapes, axis=0)
+             * np.linalg.norm(shapes[:, :10], axis=0))
+    assert np.all(overlap / norms > 1 - 1e-6)

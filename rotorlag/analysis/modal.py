@@ -21,8 +21,9 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from rotorlag.physics.frames import blade_axis, tait_bryan_local_g, tait_bryan_to_matrix
-from rotorlag.physics.linear import (LinearSystem, classify, damping_ratio, frequency_hz,
-                     label_modes, mac, motion_shares)
+from rotorlag.physics.linear import (LinearSystem, classify, damping_ratio,
+                                     frequency_hz, label_modes, mac,
+                                     motion_shares, one_blas_thread)
 from rotorlag.analysis.trim import hover_trim
 from rotorlag.model.blade_model import BladeModel
 
@@ -196,11 +197,13 @@ def modal_analysis(blade, rotor_speed=None, collective=0.0, n_elements=9,
                                root))
 
 
-def modes_of(model):
+def modes_of(model, count=None):
     """Modes of an assembled model about its static equilibrium (solved
-    first; a trimmed model stays at its trim)."""
+    first; a trimmed model stays at its trim); the lowest ``count`` only
+    if given (:meth:`rotorlag.physics.linear.LinearSystem.reduced`)."""
     model.solve_static()
-    return modal_result(model, *LinearSystem.from_model(model).modes())
+    return modal_result(model,
+                        *LinearSystem.from_model(model).modes(count))
 
 
 def modal_result(model, values, vectors):
@@ -362,13 +365,17 @@ def campbell(blade, omegas, collective=0.0, n_modes=6, n_elements=9,
     model = BladeModel(blade, speeds[0], collective, n_elements, root,
                        aero=aero)
     results = []
-    for omega in speeds:
-        model.set_rotor_speed(omega)
-        if aero is not None and omega > 0:
-            hover_trim(blade, collective, model=model)
-        results.append(modes_of(model))
-        if progress is not None and omega in omegas:
-            progress(omega)
+    with one_blas_thread():
+        for omega in speeds:
+            model.set_rotor_speed(omega)
+            if aero is not None and omega > 0:
+                hover_trim(blade, collective, model=model)
+            # in vacuo the tracked modes, with a margin for those that
+            # cross in, from the reduced eigenproblem
+            results.append(modes_of(
+                model, None if aero is not None else 2 * (n_modes + 4)))
+            if progress is not None and omega in omegas:
+                progress(omega)
     ref = int(np.searchsorted(speeds, nominal))
     if aero is not None:
         results[ref] = aeroelastic_modes(blade, nominal, collective,

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
+from threadpoolctl import threadpool_limits
 
 #: Kinds of motion by which modes are named.
 KINDS = ("flap", "lag", "torsion", "axial")
@@ -41,12 +42,19 @@ class LinearSystem:
         return cls(mass=n.T @ m @ n, stiffness=n.T @ k @ n,
                    damping=n.T @ d @ n, null_space=n)
 
-    def modes(self):
+    def modes(self, count=None):
         """Oscillatory modes sorted by frequency: (eigenvalues, shapes).
 
         Shapes are in the full coordinates q (columns), each normalized to
         unit modal mass ``phi^H M phi`` on the independent coordinates.
+        ``count``: the lowest ``count`` modes only, from :meth:`reduced`
+        where that is smaller than the system.
         """
+        if count is not None:
+            reduced = self.reduced(count)
+            if reduced is not self:
+                values, vectors = reduced.modes()
+                return values[:count], vectors[:, :count]
         n = self.mass.shape[0]
         minv_k = np.linalg.solve(self.mass, self.stiffness)
         minv_d = np.linalg.solve(self.mass, self.damping)
@@ -59,6 +67,49 @@ class LinearSystem:
         modal_mass = quadratic_forms(vectors, self.mass)
         vectors = vectors / np.sqrt(modal_mass)
         return values, self.null_space @ vectors
+
+
+    def reduced(self, count):
+        """The system projected on a subspace that holds its lowest
+        ``count`` modes: the lowest ``REDUCED_BASIS * count`` undamped modes
+        ``Phi`` (of the symmetric parts of K and M) and the vectors
+        ``K^-1 D Phi`` that the damping and Coriolis coupling move them by
+        (one step of a second-order Krylov space); ``self`` when that
+        subspace is not smaller than the system. For the damping in vacuo:
+        against the full problem (default blade, 36 elements, 0 to 1.2x
+        its nominal speed, the lowest 10 modes) frequencies within 3e-8 and
+        damping ratios within 2e-9 (``tests/test_default_blade.py``). Not
+        for the airloads: their damping moves the modes farther than one
+        Krylov step follows (1e-5 in frequency at the trim; three steps,
+        as many vectors as would gain nothing, for 4e-8)."""
+        n = self.mass.shape[0]
+        m = REDUCED_BASIS * count
+        if 2 * m >= n:
+            return self
+        symmetric = 0.5 * (self.stiffness + self.stiffness.T)
+        _, phi = scipy.linalg.eigh(symmetric, 0.5 * (self.mass + self.mass.T),
+                                   subset_by_index=[0, m - 1])
+        basis, _ = np.linalg.qr(np.hstack([
+            phi, np.linalg.solve(self.stiffness, self.damping @ phi)]))
+        return LinearSystem(
+            mass=basis.T @ self.mass @ basis,
+            stiffness=basis.T @ self.stiffness @ basis,
+            damping=basis.T @ self.damping @ basis,
+            null_space=self.null_space @ basis)
+
+
+#: Undamped modes per requested mode in :meth:`LinearSystem.reduced`.
+REDUCED_BASIS = 3
+
+
+def one_blas_thread():
+    """Context in which BLAS and LAPACK run on one thread. Our matrices
+    are small (tens to a few hundred rows), where OpenBLAS's threads cost
+    more than they give, and a study's worker processes take a core each,
+    where their threads fight over the cores: on 2 cores the quick study
+    took 22.2 s with two threads a worker and 14.8 s with one, a Campbell
+    diagram at 36 elements 1.41 s and 0.61 s (benchmarks/README.md)."""
+    return threadpool_limits(1, user_api="blas")
 
 
 def frequency_hz(eigenvalue):

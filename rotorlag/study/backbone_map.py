@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from rotorlag.analysis.backbone import backbone
+from rotorlag.physics.linear import one_blas_thread
 
 #: Default tip lead amplitudes of the map [m] (the release tests' cycles
 #: span about 0.004-0.23 m at 150 and 1000 N).
@@ -26,7 +27,11 @@ COLUMNS = ["config", "collective_deg", "amplitude_m", "frequency_hz",
 
 
 def _one(task):
-    blade, config, collective_deg, amplitudes, n_elements = task
+    with one_blas_thread():
+        return _rows(*task)
+
+
+def _rows(blade, config, collective_deg, amplitudes, n_elements):
     try:
         result = backbone(blade, config, math.radians(collective_deg),
                           amplitudes, n_elements)

@@ -23,6 +23,7 @@ import numpy as np
 
 from rotorlag.analysis.release import release_test, trim_reference
 from rotorlag.errors import StudyError
+from rotorlag.physics.linear import one_blas_thread
 
 
 # one Exudyn solve at a time per process (a Dask worker with several
@@ -54,6 +55,11 @@ def run_points(task):
     failed trim fails the point that tried it; the next one tries again).
     ``task`` is ``(inputs of each point, blade, config)``."""
     inputs_list, blade, config = task
+    with one_blas_thread():
+        return _run_points(inputs_list, blade, config)
+
+
+def _run_points(inputs_list, blade, config):
     reference = None
     records = []
     for inputs in inputs_list:

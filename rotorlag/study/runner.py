@@ -38,6 +38,7 @@ from rotorlag.analysis.release import (STEPS_PER_PERIOD, check_collective_deg,
                                        check_decay_periods, check_force,
                                        check_periods, check_steps)
 from rotorlag.errors import InputError, StudyError
+from rotorlag.physics.linear import one_blas_thread
 from rotorlag.inputs.blade import Blade, default_blade
 from rotorlag.inputs.blade_file import load_blade
 from rotorlag.inputs.configurations import (NAMES, configurations_path,
@@ -414,8 +415,9 @@ def run_study(out, configs=None, collectives_deg=None, forces_n=None, *,
         if pool is not None:
             pool.submit(tasks)
         if late:
-            resolved, factor_errors = resolve_factors(
-                blade, selected, points, settings, n_elements)
+            with one_blas_thread():         # beside the workers
+                resolved, factor_errors = resolve_factors(
+                    blade, selected, points, settings, n_elements)
             write()                                  # with the factors
             _, tasks = plan(late, done, resolved, factor_errors, blade,
                             settings)
