@@ -6,7 +6,10 @@ second), and the shares of the integration spent in the Python force
 callbacks (rotating-frame loads, airloads, joint torque) and in the energy
 balance (its post-step recording and, after the integration, the strain
 and joint energies it takes from Exudyn's sensors and the root's
-records), timed by wrapping them; at 150 and 1000 N. Each figure is the
+records), timed by wrapping them; at 150 and 1000 N; and the share of
+the point outside the integration (trim, locked-joint reference, load
+path, identification), with the trim the point's own and shared by the
+study's two forces (``release.trim_reference``). Each figure is the
 fastest of ``--repeat`` runs (the machine's timing noise is +-30 %).
 
     PYTHONPATH=. python3 benchmarks/bench_release.py [--repeat 3]
@@ -47,7 +50,7 @@ def main():
     BatchedLoads.jacobian = timed(BatchedLoads.jacobian, "callbacks")
     JointTorque.__call__ = timed(JointTorque.__call__, "callbacks")
     EnergyBalance.record = timed(EnergyBalance.record, "energy")
-    EnergyBalance._filled = timed(EnergyBalance._filled, "energy")
+    EnergyBalance.arrays = timed(EnergyBalance.arrays, "energy")
     integrate = dynamics.simulate
     spent = {}
 
@@ -64,27 +67,37 @@ def main():
     configs = {name: resolved(blade, config) for name, config in
                load_configurations().items() if name in NAMES}
     print("config      force [N]  steps/period  release [s]  integration "
-          "[s]  simulated [s]  real-time factor  callbacks  energy record")
+          "[s]  simulated [s]  real-time factor  callbacks  energy record  "
+          "setup (own trim / shared trim)")
     for name in NAMES:
+        collective = math.radians(12)
+        trim = time.perf_counter()
+        reference = release.trim_reference(blade, configs[name], collective)
+        trim = time.perf_counter() - trim
         for force in (150.0, 1000.0):
             for steps in (200, 100):
                 best = None
                 for _ in range(args.repeat):
-                    result = release.release_test(blade, configs[name],
-                                                  math.radians(12), force,
-                                                  steps_per_period=steps)
+                    result = release.release_test(
+                        blade, configs[name], collective, force,
+                        steps_per_period=steps, trimmed=reference)
                     spent["energy"] = SPENT["energy"]
                     if best is None or spent["wall"] < best[1]["wall"]:
                         best = (result, dict(spent))
                 result, s = best
                 sim = result.time[-1]
+                # setup: the point less its integration; the trim is the
+                # point's own, or shared by the study's two forces
+                rest = result.wall_time - s["wall"]
+                own = (rest + trim) / (result.wall_time + trim)
+                shared = (rest + trim / 2) / (result.wall_time + trim / 2)
                 print(f"{name:11s} {force:9.0f} {steps:13d} "
-                      f"{result.wall_time:12.2f} {s['wall']:16.2f} "
+                      f"{result.wall_time + trim:12.2f} {s['wall']:16.2f} "
                       f"{sim:14.3f} {sim / s['wall']:17.2f} "
                       f"{100 * s['callbacks'] / s['wall']:9.0f} % "
-                      f"{100 * s['energy'] / s['wall']:12.1f} %",
+                      f"{100 * s['energy'] / s['wall']:12.1f} %  "
+                      f"{100 * own:13.0f} % / {100 * shared:.0f} %",
                       flush=True)
-
 
 if __name__ == "__main__":
     main()

@@ -1,7 +1,6 @@
 """The compiled (numba) kernels equal the numpy kernels to round-off: the
 rotating-frame loads, the airloads (tabulated and linear polars, tip loss,
-the joint model's 14 nodes) and the rigid-body energies."""
-import dataclasses
+the joint model's 14 nodes)."""
 import math
 
 import numpy as np
@@ -11,7 +10,6 @@ from rotorlag.physics.aero import AeroSettings
 from rotorlag.inputs.airfoil import LinearPolar
 from rotorlag.inputs.blade import default_blade
 from rotorlag.inputs.configurations import load_configurations
-from rotorlag.model.energy import EnergyBalance
 from rotorlag.model.build import build_model
 from userfunctions import compiled
 
@@ -53,22 +51,6 @@ def test_compiled_loads_equal_numpy(name, aero):
                                atol=1e-12 * scale)
     if aero.polars:
         assert model.airloads.polar_arrays[0][0] == 0      # linear kind
-
-
-def test_compiled_energies_equal_numpy():
-    blade = default_blade()
-    blade = blade.replace(damping=dataclasses.replace(blade.damping,
-                                                      ratio=0.0))
-    model = build_model(blade, load_configurations()["Mod"], None,
-                        math.radians(10))
-    balance = EnergyBalance(model)
-    q, q_t = perturbed_state(model, 4)
-    expected = balance.rigid_body_energies(q, q_t)
-    got = compiled.rigid_body_energies(
-        q, q_t, balance.reference_positions, balance.reference_rotations,
-        balance.mass, balance.first_moment, balance.inertia,
-        model.rotor_speed)
-    assert got == pytest.approx(expected, rel=1e-12)
 
 
 def test_exudyn_calls_the_compiled_kernels():

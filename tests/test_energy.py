@@ -12,7 +12,7 @@ import exudyn as exu
 from rotorlag.inputs.blade import default_blade
 from rotorlag.inputs.configurations import load_configurations
 from rotorlag.model.dynamics import simulate
-from rotorlag.model.energy import EnergyBalance
+from rotorlag.model.energy import ENERGIES, EnergyBalance
 from rotorlag.physics.friction import LinearSpring, NonlinearSpring
 from rotorlag.model.blade_model import BladeModel
 from rotorlag.analysis.release import release_test
@@ -161,12 +161,13 @@ def test_release_energy_residual_is_small_and_second_order():
                                           rel=1e-9)
 
 
-def test_energies_left_to_the_sensors_equal_the_direct_ones(undamped):
-    # along a time integration the balance takes the strain energy from
-    # Exudyn's sensors and the joint energy from the root's committed
-    # states after the run; the same numbers as asking Exudyn at each step
-    # (up to the order of the sums); blade with a tension-centre offset,
-    # so the axial springs are in it
+def test_energies_of_the_records_equal_the_direct_ones(undamped):
+    # along a time integration the balance keeps the states and computes
+    # the energies after the run, all steps at once, the strain energy
+    # from Exudyn's sensors and the joint energy from the root's committed
+    # states: the same numbers as asking at each step (up to the order of
+    # the sums); blade with a tension-centre offset, so the axial springs
+    # are in it
     t = undamped.structure
     blade = undamped.replace(structure=dataclasses.replace(
         t, tc_offset=np.full_like(t.r, 0.005)))
@@ -182,14 +183,14 @@ def test_energies_left_to_the_sensors_equal_the_direct_ones(undamped):
 
     def both(model, t):
         balance.record(model, t)
-        direct.append((balance.strain_energy(), balance.joint_energy()))
+        direct.append(balance.energies())
     balance.record()
-    direct.append((balance.strain_energy(), balance.joint_energy()))
+    direct.append(balance.energies())
     model.post_step_hooks.append(both)
     simulate(model, 0.1, 0.25 / 100)
     a = balance.arrays()
-    strain, joint = np.array(direct).T
-    assert len(a["time"]) == len(strain) > 30
-    assert np.isfinite(a["strain"]).all() and np.ptp(a["joint"]) > 0
-    assert np.allclose(a["strain"], strain, rtol=1e-12, atol=0)
-    assert np.allclose(a["joint"], joint, rtol=1e-12, atol=0)
+    assert len(a["time"]) == len(direct) > 30
+    assert np.ptp(a["joint"]) > 0 and np.ptp(a["kinetic"]) > 0
+    for name in ENERGIES:
+        expected = np.array([d[name] for d in direct])
+        assert np.allclose(a[name], expected, rtol=1e-12, atol=0), name

@@ -211,36 +211,6 @@ def aero_forces(q, q_t, segment_reference_positions,
     return out
 
 
-@njit(cache=True)
-def rigid_body_energies(q, q_t, reference_positions, reference_rotations,
-                        mass, first_moment, inertia, rotor_speed):
-    """Kinetic energy and centrifugal potential of the nodal rigid bodies
-    (:meth:`rotorlag.model.energy.EnergyBalance.energies`) for one state."""
-    kinetic = centrifugal = 0.0
-    r = np.empty((3, 3))
-    g = np.empty((3, 3))
-    shaft = np.array([0.0, 0.0, rotor_speed])
-    for i in range(reference_positions.shape[0]):
-        k = 6 * i
-        _rotation(reference_rotations[i, 0] + q[k + 3],
-                  reference_rotations[i, 1] + q[k + 4],
-                  reference_rotations[i, 2] + q[k + 5], r, g)
-        w = _mv(g, q_t[k + 3:k + 6])
-        v = q_t[k:k + 3]
-        chi = first_moment[i]
-        jw = _mv(inertia[i], w)
-        kinetic += (0.5 * mass[i] * (v[0] ** 2 + v[1] ** 2 + v[2] ** 2)
-                    + np.dot(v, _mv(r, _cross(w, chi)))
-                    + 0.5 * np.dot(w, jw))
-        om_x = _cross(shaft, reference_positions[i] + q[k:k + 3])
-        om_chi = _cross(shaft, _mv(r, chi))
-        big_w = r[2, :] * rotor_speed
-        centrifugal -= 0.5 * (mass[i] * np.dot(om_x, om_x)
-                              + 2.0 * np.dot(om_x, om_chi)
-                              + np.dot(big_w, _mv(inertia[i], big_w)))
-    return kinetic, centrifugal
-
-
 def polar_arrays(polars):
     """The polars of a :class:`rotorlag.physics.aero.Segments` as the padded arrays
     of :func:`aero_forces` (kind, linear parameters, alpha, Mach and

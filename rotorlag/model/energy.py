@@ -43,8 +43,6 @@ import numpy as np
 
 import exudyn as exu
 
-from userfunctions import compiled
-
 from rotorlag.physics.frames import tait_bryan_local_g, tait_bryan_to_matrix
 from rotorlag.physics.rotating import apply, cross
 
@@ -93,42 +91,35 @@ class EnergyBalance:
         """Kinetic, strain, centrifugal and joint energy [J] now (``state``:
         the ODE2 coordinates and velocities, default read from Exudyn)."""
         q, q_t = self._state() if state is None else state
-        kinetic, centrifugal = self._rigid_body_energies(q, q_t)
-        return {"kinetic": kinetic, "strain": self.strain_energy(),
-                "centrifugal": centrifugal,
+        kinetic, centrifugal = self.rigid_body_energies(q, q_t)
+        return {"kinetic": float(kinetic), "strain": self.strain_energy(),
+                "centrifugal": float(centrifugal),
                 "joint": self.joint_energy()}
 
-    def _rigid_body_energies(self, q, q_t):
-        if compiled.AVAILABLE:
-            kinetic, centrifugal = compiled.rigid_body_energies(
-                q, q_t, self.reference_positions, self.reference_rotations,
-                self.mass, self.first_moment, self.inertia,
-                self.model.rotor_speed)
-        else:
-            kinetic, centrifugal = self.rigid_body_energies(q, q_t)
-        return float(kinetic), float(centrifugal)
-
     def rigid_body_energies(self, q, q_t):
-        """Kinetic energy and centrifugal potential [J] at ``q, q_t`` (the
-        numpy reference of the compiled kernel)."""
-        nodes, rates = q.reshape(-1, 6), q_t.reshape(-1, 6)
-        angles = self.reference_rotations + nodes[:, 3:]
+        """Kinetic energy and centrifugal potential [J] at states ``q,
+        q_t`` of shape (..., 6 n)."""
+        shape = q.shape[:-1]
+        nodes = q.reshape(shape + (-1, 6))
+        rates = q_t.reshape(shape + (-1, 6))
+        angles = self.reference_rotations + nodes[..., 3:]
         rotation = tait_bryan_to_matrix(angles)
-        omega = apply(tait_bryan_local_g(angles), rates[:, 3:])
-        v = rates[:, :3]
-        kinetic = np.sum(0.5 * self.mass * np.sum(v * v, 1)
+        omega = apply(tait_bryan_local_g(angles), rates[..., 3:])
+        v = rates[..., :3]
+        kinetic = np.sum(0.5 * self.mass * np.sum(v * v, -1)
                          + np.sum(v * apply(rotation, cross(
-                             omega, self.first_moment)), 1)
+                             omega, self.first_moment)), -1)
                          + 0.5 * np.sum(omega * apply(self.inertia, omega),
-                                        1))
+                                        -1), -1)
         shaft = np.array([0.0, 0.0, self.model.rotor_speed])
-        x = self.reference_positions + nodes[:, :3]
+        x = self.reference_positions + nodes[..., :3]
         om_x = cross(shaft, x)
         om_chi = cross(shaft, apply(rotation, self.first_moment))
         w = shaft @ rotation                     # rows: R^T Omega
         centrifugal = -0.5 * np.sum(
-            self.mass * np.sum(om_x * om_x, 1) + 2 * np.sum(om_x * om_chi, 1)
-            + np.sum(w * apply(self.inertia, w), 1))
+            self.mass * np.sum(om_x * om_x, -1)
+            + 2 * np.sum(om_x * om_chi, -1)
+            + np.sum(w * apply(self.inertia, w), -1), -1)
         return kinetic, centrifugal
 
     def strain_energy(self):
@@ -179,59 +170,54 @@ class EnergyBalance:
         """Energy in the joint spring and the slider springs [J]."""
         return self.model.root.joint_energy(self.model)
 
-    def powers(self, state=None):
-        """Power of the airloads on the blade and power dissipated by the
-        structural damping [W] now, and the steady airloads' work
-        ``F0 . q``."""
-        model = self.model
-        q, q_t = self._state() if state is None else state
-        aero = (float(model.airloads.forces_at(q, q_t) @ q_t)
-                if model.airloads is not None else 0.0)
-        damping = float(q_t @ model.structural_damping @ q_t)
-        return aero, damping, float(self.steady_airload @ q)
-
     def friction_work(self):
         return float(self.model.root.friction_work().sum())
 
     def record(self, model=None, t=0.0):
-        """Append the energies, powers and friction work now. Inside a time
-        integration (``model.integrating``) the strain and joint energies
-        are left to :meth:`arrays`, which takes those of the same steps from
-        the model's strain sensors and the root's committed states (the
-        same numbers, without Python calls into Exudyn per element and
-        step)."""
-        state = self._state()
+        """Append the state now (a post-step hook; also once before the
+        first step). :meth:`arrays` computes the energies and powers from
+        the records, all steps at once. Inside a time integration
+        (``model.integrating``) it also takes the strain and joint energies
+        of the same steps from the model's strain sensors and the root's
+        committed states (the same numbers, without Python calls into
+        Exudyn per element and step); outside they are asked of Exudyn
+        now."""
+        q, q_t = self._state()
+        airloads = self.model.airloads
+        aero = airloads.forces_at(q, q_t) if airloads is not None else None
         if self.model.integrating:
-            kinetic, centrifugal = self._rigid_body_energies(*state)
-            e = {"kinetic": kinetic, "strain": np.nan,
-                 "centrifugal": centrifugal, "joint": np.nan}
+            strain = joint = np.nan
         else:
-            e = self.energies(state)
-        self.rows.append((float(t), *(e[k] for k in ENERGIES),
-                          *self.powers(state), self.friction_work()))
+            strain, joint = self.strain_energy(), self.joint_energy()
+        self.rows.append((float(t), q, q_t, aero, self.friction_work(),
+                          strain, joint))
 
-    def _filled(self):
-        """The rows as an array, the energies left to it filled in."""
-        data = np.array(self.rows)
-        pending = np.isnan(data[:, 1 + ENERGIES.index("strain")])
+    def _columns(self):
+        """Time, ODE2 coordinates and velocities, airloads, friction work,
+        strain and joint energy of the records as arrays (the energies left
+        to the sensors filled in)."""
+        t, q, q_t, aero, friction, strain, joint = (
+            np.array(column) for column in zip(*(
+                row[:3] + (np.zeros(self.n) if row[3] is None else row[3],)
+                + row[4:] for row in self.rows)))
+        pending = np.isnan(strain)
         if pending.any():
-            times = data[pending, 0]
-            data[pending, 1 + ENERGIES.index("strain")] = \
-                self._recorded_strain(times)
-            data[pending, 1 + ENERGIES.index("joint")] = \
-                self._recorded_joint(times)
-            self.rows = [tuple(row) for row in data]
-        return data
+            strain[pending] = self._recorded_strain(t[pending])
+            joint[pending] = self._recorded_joint(t[pending])
+            self.rows = [row[:5] + (u, j) for row, u, j in
+                         zip(self.rows, strain, joint)]
+        return t, q, q_t, aero, friction, strain, joint
 
     def arrays(self):
         """Time, energies, works (cumulative from the first record) and the
         residual, as a dict of arrays."""
-        data = self._filled()
-        t = data[:, 0]
-        out = {"time": t}
-        for i, name in enumerate(ENERGIES):
-            out[name] = data[:, 1 + i]
-        aero, damping, steady, friction = data[:, 1 + len(ENERGIES):].T
+        t, q, q_t, aero_force, friction, strain, joint = self._columns()
+        kinetic, centrifugal = self.rigid_body_energies(q, q_t)
+        out = {"time": t, "kinetic": kinetic, "strain": strain,
+               "centrifugal": centrifugal, "joint": joint}
+        aero = np.sum(aero_force * q_t, axis=1)
+        damping = np.sum((q_t @ self.model.structural_damping) * q_t, axis=1)
+        steady = q @ self.steady_airload
         for name, p in (("aero", aero), ("damping", damping)):
             out[name] = np.concatenate(
                 [[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(t))])
