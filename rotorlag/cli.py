@@ -8,9 +8,12 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
+import tempfile
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
 
@@ -272,12 +275,19 @@ def cmd_release(args):
     decay = args.decay_periods
     if args.decay and decay is None:
         decay = DECAY_PERIODS
+    solution = args.exudyn_solution
+    if args.view and solution is None:
+        solution = Path(tempfile.mkdtemp()) / "release_solution.txt"
     result = release_test(blade, config, math.radians(args.collective),
                           args.force, periods=args.periods,
                           step=args.step, n_elements=args.elements,
                           dynamic_inflow=args.dynamic_inflow,
                           decay_periods=decay, trim_state=args.trim_state,
-                          record_shape=bool(args.animate))
+                          record_shape=bool(args.animate),
+                          solution_file=solution)
+    if args.view:
+        from rotorlag.analysis.release import view_in_exudyn
+        view_in_exudyn(result.model, solution)
     data = result.to_dict()
     if args.plot:
         result.plot(args.plot)
@@ -716,6 +726,12 @@ def build_parser():
     p.add_argument("--animate", metavar="FILE",
                    help="the blade in motion, top and side view, deflection "
                         "scaled (.gif; .mp4 with ffmpeg)")
+    p.add_argument("--exudyn-solution", metavar="FILE",
+                   help="write Exudyn's coordinates of every step of the "
+                        "free motion (its text solution file)")
+    p.add_argument("--view", action="store_true",
+                   help="replay the free motion in Exudyn's renderer "
+                        "(needs a display)")
     p.set_defaults(func=cmd_release)
 
     p = sub.add_parser("calibrate", help="fit the root model to "
@@ -806,7 +822,7 @@ def build_parser():
 
 #: Options that name files and directories the command writes.
 FIGURES = ("plot", "shapes")
-FILES = ("table", "shapes_table", "toml", "animate")
+FILES = ("table", "shapes_table", "toml", "animate", "exudyn_solution")
 DIRECTORIES = ("save", "export_bmodes", "out")
 
 
@@ -852,6 +868,12 @@ def check_outputs(args):
             if suffix not in formats:
                 raise UsageError(f"--{name} {value}: not a figure format "
                                  f"(use one of {', '.join(sorted(formats))})")
+    if getattr(args, "view", False) and sys.platform.startswith("linux") \
+            and not (os.environ.get("DISPLAY")
+                     or os.environ.get("WAYLAND_DISPLAY")):
+        raise UsageError("--view: no display (DISPLAY is not set); write the "
+                         "motion with --exudyn-solution FILE and replay it "
+                         "where there is one (docs/release.md)")
     movie = getattr(args, "animate", None)
     if movie is not None:
         suffix = str(movie).rsplit(".", 1)[-1].lower()

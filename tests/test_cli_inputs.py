@@ -102,6 +102,8 @@ CASES = [
      ["--animate", "movie format"]),
     ("release --collective 10 --force 150 --animate /proc/nope/x.gif",
      ["--animate"]),
+    ("release --collective 10 --force 150 --exudyn-solution "
+     "/proc/nope/x.txt", ["--exudyn-solution"]),
     ("release --collective 10 --force 150 --elements 500",
      ["--elements 500"]),
     ("calibrate {d}/nan.csv", ["nan.csv", "line 3", "nan"]),
@@ -172,3 +174,12 @@ def test_the_subcommand_list_is_complete():
     usage = build_parser().format_usage()
     listed = usage[usage.index("{") + 1:usage.index("}")].split(",")
     assert sorted(listed) == sorted(SUBCOMMANDS)
+
+
+def test_view_without_a_display_is_refused(monkeypatch, capsys):
+    # Exudyn's renderer needs a display: refused before computing
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert main(["release", "--collective", "10", "--force", "150",
+                 "--view"]) == 2
+    assert "--view: no display" in capsys.readouterr().err

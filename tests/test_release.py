@@ -442,3 +442,28 @@ def test_a_shared_trim_gives_the_release_of_its_own_trim(blade, configs,
     with pytest.raises(ValueError, match="trimmed"):
         release_test(blade, config, math.radians(12), 150.0,
                      trimmed=reference)
+
+
+def test_exudyn_solution_replays_on_a_rebuilt_model(blade, configs,
+                                                      tmp_path):
+    # release_test(solution_file=...) writes Exudyn's coordinates of every
+    # step of the free motion; the solution viewer (a display, not here)
+    # sets them row by row on a model: a model rebuilt from the same trim
+    # has the same coordinates, so the replayed last row puts the tip where
+    # the release test's record ends
+    from exudyn.utilities import LoadSolutionFile, SetSolutionState
+    config = configs["Mod"]
+    path = tmp_path / "release.txt"
+    result = release_test(blade, config, math.radians(10), 150.0,
+                          periods=1.5, steps_per_period=60,
+                          solution_file=path)
+    solution = LoadSolutionFile(str(path), verbose=False)
+    rows = solution["data"]
+    assert len(rows) == len(result.time)
+    assert rows[:, 0] == pytest.approx(result.time, abs=1e-9)   # text file
+    model = trim_reference(blade, config, math.radians(10)).model()
+    trim_tip = model.tip_displacement()
+    SetSolutionState(model.mbs, solution, len(rows) - 1,
+                     sendRedrawSignal=False)
+    assert model.tip_displacement() - trim_tip == pytest.approx(
+        result.tip[-1], abs=1e-9)

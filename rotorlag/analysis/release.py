@@ -164,6 +164,7 @@ class ReleaseResult:
     # hub frame at each time, and those of the trim
     shape: np.ndarray | None = field(default=None, repr=False)
     shape_trim: np.ndarray | None = field(default=None, repr=False)
+    model: object = field(default=None, repr=False, compare=False)
 
     @property
     def friction_work(self):
@@ -292,6 +293,15 @@ class ReleaseResult:
         return plot_release(self, path)
 
 
+def view_in_exudyn(model, solution_file):
+    """Replay a release test's ``solution_file`` (:func:`release_test`)
+    on its ``model`` in Exudyn's renderer with the solution viewer (needs a
+    display; the window stays until closed)."""
+    from exudyn.interactive import SolutionViewer
+    from exudyn.utilities import LoadSolutionFile
+    SolutionViewer(model.mbs, LoadSolutionFile(str(solution_file)))
+
+
 def _deformed(model):
     """Node positions and the tip point in the hub frame now (nodes + 1,
     3) [m]."""
@@ -394,7 +404,8 @@ def release_test(blade, config, collective, force, periods=3.0,
                  load_steps=10, tolerance=DYNAMIC_TOLERANCE,
                  spectral_radius=0.9, steps_per_period=STEPS_PER_PERIOD,
                  decay_periods=None, decay_amplitude=DECAY_AMPLITUDE,
-                 trim_state="relaxed", record_shape=False, trimmed=None):
+                 trim_state="relaxed", record_shape=False, trimmed=None,
+                 solution_file=None):
     """Run the release test; returns a :class:`ReleaseResult`.
 
     ``collective`` [rad], ``force`` [N] (in-plane, lead positive),
@@ -412,6 +423,10 @@ def release_test(blade, config, collective, force, periods=3.0,
     of a frictional root at the trim (:data:`rotorlag.physics.friction.TRIM_STATES`).
     ``trimmed``: the :func:`trim_reference` of these inputs, shared by the
     release tests of several forces (default: trimmed here).
+    ``solution_file``: write Exudyn's coordinates of every step of the free
+    motion there (its text solution format, for
+    :func:`view_in_exudyn`); the result's ``model`` is the model it belongs
+    to.
     """
     check_periods(periods)
     check_collective_deg(math.degrees(collective))
@@ -508,6 +523,9 @@ def release_test(blade, config, collective, force, periods=3.0,
             stop["reason"] = "cap"
         return stop["reason"] is None
 
+    if solution_file is not None:
+        out = model.settings.solution.file
+        out.write, out.name, out.writePeriod = True, str(solution_file), 0.0
     history_start = root.history_length()
     # the bound of the record: the motion's own period is at most
     # MAX_PERIOD_RATIO linearized ones (the joint free and soft)
@@ -554,4 +572,5 @@ def release_test(blade, config, collective, force, periods=3.0,
         window=float(t[inside][-1]), slider_work=slider_work,
         joint_times=joint_times, decay=decay,
         shape=None if shapes is None else np.array(shapes),
-        shape_trim=shape_trim)
+        shape_trim=shape_trim,
+        model=model if solution_file is not None else None)
