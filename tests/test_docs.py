@@ -40,3 +40,58 @@ def test_validation_record_is_complete():
                  "test_peer_pybmodes.py", "test_offsets.py",
                  "test_backbone.py"):
         assert part in files
+
+
+def _api_functions():
+    """The functions of the API reference page (docs/api/index.md)."""
+    import importlib
+    import inspect
+    import re
+    text = (TOP / "docs" / "api" / "index.md").read_text()
+    found = []
+    for module, members in re.findall(
+            r"automodule:: (\S+)\n\s+:members:(.*)", text):
+        mod = importlib.import_module(module)
+        names = [n.strip() for n in members.split(",") if n.strip()] or [
+            n for n, f in vars(mod).items() if not n.startswith("_")
+            and inspect.isfunction(f) and f.__module__ == module]
+        found += [(f"{module}.{n}", getattr(mod, n)) for n in names
+                  if inspect.isfunction(getattr(mod, n))]
+    return found
+
+
+def test_api_functions_document_every_parameter_with_units():
+    """One docstring style (numpy's "Parameters" section) for every
+    function of the API page; every parameter has its entry, and every
+    number that is not a count (``float``, ``array_like``) its unit in
+    brackets ([-] for a ratio)."""
+    import inspect
+    import re
+    functions = _api_functions()
+    assert len(functions) >= 20
+    problems = []
+    for name, function in functions:
+        params = [p for p in inspect.signature(function).parameters]
+        if not params:
+            continue
+        doc = inspect.getdoc(function)
+        if "Parameters\n----------\n" not in doc:
+            problems.append(f"{name}: no Parameters section")
+            continue
+        section = doc.split("Parameters\n----------\n", 1)[1]
+        section = re.split(r"\n\n[A-Z][a-z]+\n-+\n", section)[0]
+        entries = {}
+        for block in re.split(r"\n(?=\S)", section):
+            head, _, body = block.partition("\n")
+            names, _, kind = head.partition(" : ")
+            for n in names.split(","):
+                entries[n.strip()] = (kind, body)
+        for p in params:
+            if p not in entries:
+                problems.append(f"{name}: no entry for '{p}'")
+                continue
+            kind, body = entries[p]
+            numeric = re.match(r"(float|array_like)", kind)
+            if numeric and not re.search(r"\[[^\]]*\]", body):
+                problems.append(f"{name}: '{p}' ({kind}) has no unit")
+    assert not problems, "\n".join(problems)

@@ -201,8 +201,23 @@ class _Lag:
 
 def backbone(blade, config, collective, amplitudes, n_elements=9):
     """The describing-function backbone of ``config``'s lag mode (module
-    docstring): ``collective`` [rad], ``amplitudes`` tip lead amplitudes
-    [m]; returns a :class:`BackboneResult`."""
+    docstring, docs/backbone.md).
+
+    Parameters
+    ----------
+    blade : rotorlag.inputs.blade.Blade
+    config : rotorlag.inputs.configurations.Configuration
+    collective : float
+        Collective pitch at the pitch bearing [rad].
+    amplitudes : array_like
+        Tip lead amplitudes of the lag motion [m].
+    n_elements : int
+        Flexible beam elements.
+
+    Returns
+    -------
+    BackboneResult
+    """
     check_collective_deg(math.degrees(collective))
     amplitudes = check_amplitudes(amplitudes, blade.radius)
     model = build_model(blade, config, None, collective, n_elements,
@@ -286,10 +301,26 @@ def _fixed_point(system, root, bias, amplitude, joint_per_tip, s):
 
 def with_releases(result, blade, config, forces, n_elements=9,
                   decay_periods=DECAY_PERIODS):
-    """``result`` with release tests of ``config`` at the tip ``forces``
-    [N] (same collective, records until decay): their per-cycle amplitude,
-    frequency and damping (:meth:`ReleaseResult.per_cycle`) under
-    ``releases``."""
+    """``result`` with release tests of ``config`` at the same collective,
+    recorded until decay: their per-cycle amplitude, frequency and damping
+    (:meth:`ReleaseResult.per_cycle`) under ``releases``.
+
+    Parameters
+    ----------
+    result : BackboneResult
+    blade : rotorlag.inputs.blade.Blade
+    config : rotorlag.inputs.configurations.Configuration
+    forces : sequence of float
+        Tip forces of the release tests [N].
+    n_elements : int
+        Flexible beam elements.
+    decay_periods : float
+        Cap of the records until decay [periods].
+
+    Returns
+    -------
+    BackboneResult
+    """
     releases = dict(result.releases)
     for force in forces:
         release = release_test(blade, config, result.collective, force,

@@ -184,14 +184,18 @@ def modal_analysis(blade, rotor_speed=None, collective=0.0, n_elements=9,
     Parameters
     ----------
     blade : rotorlag.inputs.blade.Blade
-    rotor_speed : float
+    rotor_speed : float, optional
         Omega [rad/s]; default the blade's nominal speed.
     collective : float
-        Collective pitch [rad].
+        Collective pitch at the pitch bearing [rad].
     n_elements : int
         Flexible beam elements.
     root : rotorlag.model.roots.Root, optional
         Default: clamped.
+
+    Returns
+    -------
+    ModalResult
     """
     return modes_of(BladeModel(blade, rotor_speed, collective, n_elements,
                                root))
@@ -348,16 +352,38 @@ def aeroelastic_modes(blade, rotor_speed, collective, n_elements, root, aero):
 
 def campbell(blade, omegas, collective=0.0, n_modes=6, n_elements=9,
              root=None, progress=None, aero=None):
-    """Campbell diagram: modal analysis at each rotor speed [rad/s].
+    """Campbell diagram: modal analysis at each rotor speed.
 
     One model is solved at ascending speeds, each equilibrium starting from
     the previous one. Modes are named at one reference speed whatever the
     grid, the blade's nominal speed (:func:`modal_analysis`'s names there;
     it is computed too when the grid misses it), and tracked from there to
-    the grid by MAC. With ``aero`` (:class:`rotorlag.physics.aero.
-    AeroSettings`) each speed is linearized about its hover trim with the
-    airloads, so the diagram shows the aerodynamic damping; the modes are
-    then named after their structural parents (:func:`aeroelastic_modes`).
+    the grid by MAC. In vacuo each speed solves the reduced eigenproblem of
+    the tracked modes (:meth:`rotorlag.physics.linear.LinearSystem.reduced`).
+
+    Parameters
+    ----------
+    blade : rotorlag.inputs.blade.Blade
+    omegas : array_like
+        Rotor speeds [rad/s].
+    collective : float
+        Collective pitch at the pitch bearing [rad].
+    n_modes : int
+        Modes in the diagram, the lowest at the reference speed.
+    n_elements : int
+        Flexible beam elements.
+    root : rotorlag.model.roots.Root, optional
+        Default: clamped.
+    progress : callable, optional
+        Called with each speed [rad/s] of ``omegas`` when it is done.
+    aero : rotorlag.physics.aero.AeroSettings, optional
+        With airloads: each speed is linearized about its hover trim, so the
+        diagram shows the aerodynamic damping; the modes are then named after
+        their structural parents (:func:`aeroelastic_modes`).
+
+    Returns
+    -------
+    CampbellResult
     """
     omegas = np.sort(np.asarray(omegas, dtype=float))
     nominal = blade.rotor_speed if blade.rotor_speed else omegas[-1]

@@ -294,9 +294,18 @@ class ReleaseResult:
 
 
 def view_in_exudyn(model, solution_file):
-    """Replay a release test's ``solution_file`` (:func:`release_test`)
-    on its ``model`` in Exudyn's renderer with the solution viewer (needs a
-    display; the window stays until closed)."""
+    """Replay a release test's solution file on its model in Exudyn's renderer
+    with the solution viewer (needs a display; the window stays until
+    closed).
+
+    Parameters
+    ----------
+    model : rotorlag.model.blade_model.BladeModel
+        ``ReleaseResult.model``, or a model rebuilt from the same trim
+        (``trim_reference(...).model()``).
+    solution_file : str or pathlib.Path
+        Written by :func:`release_test` (``solution_file``).
+    """
     from exudyn.interactive import SolutionViewer
     from exudyn.utilities import LoadSolutionFile
     SolutionViewer(model.mbs, LoadSolutionFile(str(solution_file)))
@@ -377,8 +386,27 @@ class Trimmed:
 
 def trim_reference(blade, config, collective, n_elements=9,
                    dynamic_inflow=False, trim_state="relaxed"):
-    """The hover trim of ``config`` for ``blade`` at ``collective`` [rad]
-    and its locked lag mode, as a :class:`Trimmed`."""
+    """The hover trim of ``config`` and its locked lag mode, for the release
+    tests of several forces from it.
+
+    Parameters
+    ----------
+    blade : rotorlag.inputs.blade.Blade
+    config : rotorlag.inputs.configurations.Configuration
+    collective : float
+        Collective pitch at the pitch bearing [rad].
+    n_elements : int
+        Flexible beam elements.
+    dynamic_inflow : bool
+        As for :func:`release_test` (the model's aero settings).
+    trim_state : str
+        State of a frictional root at the trim
+        (:data:`rotorlag.physics.friction.TRIM_STATES`).
+
+    Returns
+    -------
+    Trimmed
+    """
     if trim_state not in TRIM_STATES:
         raise InputError.of("trim_state", trim_state,
                             f"expected one of {', '.join(TRIM_STATES)}")
@@ -406,27 +434,62 @@ def release_test(blade, config, collective, force, periods=3.0,
                  decay_periods=None, decay_amplitude=DECAY_AMPLITUDE,
                  trim_state="relaxed", record_shape=False, trimmed=None,
                  solution_file=None):
-    """Run the release test; returns a :class:`ReleaseResult`.
+    """Run the release test (module docstring, docs/release.md).
 
-    ``collective`` [rad], ``force`` [N] (in-plane, lead positive),
-    ``periods`` the identification window in periods of the motion itself
-    (counted from its swings as it is computed). ``decay_periods``
-    (optional, more than ``periods``) continues the record until decay:
-    until the amplitude of a half swing falls below ``decay_amplitude`` of
-    the first one (energy left about its square), or until the sliders of
-    a frictional root have all stuck for :data:`STUCK_PERIODS` periods (its
-    friction work is then final), at most ``decay_periods`` periods; it
-    gives ``friction_work_ratio_decay`` and the energy balance
-    until decay. ``step`` [s] (default the linearized lag period /
-    ``steps_per_period``), ``tolerance`` the Newton relative tolerance,
-    ``spectral_radius`` of generalized-alpha and ``trim_state`` the state
-    of a frictional root at the trim (:data:`rotorlag.physics.friction.TRIM_STATES`).
-    ``trimmed``: the :func:`trim_reference` of these inputs, shared by the
-    release tests of several forces (default: trimmed here).
-    ``solution_file``: write Exudyn's coordinates of every step of the free
-    motion there (its text solution format, for
-    :func:`view_in_exudyn`); the result's ``model`` is the model it belongs
-    to.
+    Parameters
+    ----------
+    blade : rotorlag.inputs.blade.Blade
+    config : rotorlag.inputs.configurations.Configuration
+        With a numeric root lag factor (:func:`rotorlag.analysis.lin2.
+        resolved` matches Lin2's ``"auto"``).
+    collective : float
+        Collective pitch at the pitch bearing [rad].
+    force : float
+        In-plane tip force held before the release [N], lead positive.
+    periods : float
+        Identification window in periods of the motion itself [-], counted
+        from its swings as it is computed.
+    step : float, optional
+        Time step [s]; default the linearized lag period /
+        ``steps_per_period``.
+    n_elements : int
+        Flexible beam elements.
+    dynamic_inflow : bool
+        Pitt-Peters uniform inflow in the integration (default frozen).
+    load_steps : int
+        Quasi-static steps of the tip force's load path.
+    tolerance : float
+        Newton relative tolerance of the integration [-].
+    spectral_radius : float
+        Of generalized-alpha [-].
+    steps_per_period : int
+        Time steps a linearized lag period.
+    decay_periods : float, optional
+        Continue the record after the window until decay [periods]: until
+        a half swing falls below ``decay_amplitude`` of the first one, or
+        the sliders of a frictional root have all stuck for
+        :data:`STUCK_PERIODS` periods (the friction work is then final), at
+        most ``decay_periods`` periods; gives ``friction_work_ratio_decay``
+        and the energy balance until decay.
+    decay_amplitude : float
+        Share of the first half swing that ends the record until decay [-].
+    trim_state : str
+        State of a frictional root at the trim
+        (:data:`rotorlag.physics.friction.TRIM_STATES`).
+    record_shape : bool
+        Record the deformed blade at every step (``ReleaseResult.shape``,
+        for :func:`rotorlag.plots.animate_release`).
+    trimmed : Trimmed, optional
+        The :func:`trim_reference` of these inputs, shared by the release
+        tests of several forces; default: trimmed here.
+    solution_file : str or pathlib.Path, optional
+        Write Exudyn's coordinates of every step of the free motion there
+        (its text solution format, for :func:`view_in_exudyn`); the result's
+        ``model`` is then the model it belongs to.
+
+    Returns
+    -------
+    ReleaseResult
     """
     check_periods(periods)
     check_collective_deg(math.degrees(collective))

@@ -85,11 +85,34 @@ class TrimResult:
 def hover_trim(blade, collective, config=None, aero=None, n_elements=9,
                tolerance=1e-7, max_iterations=60, relaxation=0.7, model=None,
                trim_state="relaxed"):
-    """Trim ``blade`` in hover at ``collective`` [rad].
+    """Trim ``blade`` in hover at ``collective``: static equilibrium under the
+    centrifugal and aerodynamic loads with the uniform momentum inflow
+    (docs/aerodynamics.md).
 
-    ``config`` is a :class:`rotorlag.inputs.configurations.Configuration`
-    (default: the clamped blade); ``model`` an assembled model with airloads to reuse;
-    ``trim_state`` one of :data:`TRIM_STATES` (roots with friction only).
+    Parameters
+    ----------
+    blade : rotorlag.inputs.blade.Blade
+    collective : float
+        Collective pitch at the pitch bearing [rad].
+    config : rotorlag.inputs.configurations.Configuration, optional
+        Default: the clamped blade.
+    aero : rotorlag.physics.aero.AeroSettings, optional
+        Default settings if not given.
+    n_elements : int
+        Flexible beam elements.
+    tolerance : float
+        Convergence of the inflow ratio [-].
+    max_iterations : int
+    relaxation : float
+        Under-relaxation of the first inflow update [-].
+    model : rotorlag.model.blade_model.BladeModel, optional
+        An assembled model with airloads to trim (it stays trimmed).
+    trim_state : str
+        One of :data:`TRIM_STATES` (roots with friction only).
+
+    Returns
+    -------
+    TrimResult
     """
     if trim_state not in TRIM_STATES:
         raise InputError.of("trim_state", trim_state,

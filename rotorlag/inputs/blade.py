@@ -588,6 +588,15 @@ def read_blade(path):
 
     A bare CSV is a blade with no point masses, no tip element and no aero
     table, clamped at its first station, with no nominal rotor speed.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The blade TOML or structural CSV (docs/blade-format.md).
+
+    Returns
+    -------
+    Blade
     """
     path = Path(path)
     if path.suffix.lower() == ".csv":
@@ -664,12 +673,39 @@ def uniform_blade(length=5.0, mass=10.0, flap_stiffness=1e4,
                   edge_stiffness=None, torsion_stiffness=1e4,
                   axial_stiffness=1e9, flap_inertia=1e-6, edge_inertia=1e-6,
                   root=0.0, rotor_speed=None, name="uniform"):
-    """A uniform blade from ``root`` to ``root + length`` [m] (SI units).
+    """A uniform blade from ``root`` to ``root + length`` (SI units).
 
     The defaults make a slender Euler-Bernoulli cantilever for validation:
     shear stiffness equal to the axial one and a negligible sectional
     rotary inertia (1e-6 kg m; zero would make the mass matrix singular
     in the rotations).
+
+    Parameters
+    ----------
+    length : float
+        Flexible length [m].
+    mass : float
+        Mass per length [kg/m].
+    flap_stiffness : float
+        EI about the chord line (flap bending) [N m^2].
+    edge_stiffness : float, optional
+        EI in the chord plane (lead-lag bending) [N m^2]; default the flap
+        stiffness.
+    torsion_stiffness : float
+        GJ [N m^2].
+    axial_stiffness : float
+        EA [N]; also the shear stiffness.
+    flap_inertia, edge_inertia : float
+        Sectional mass moments of inertia per length [kg m].
+    root : float
+        Radius of the clamped root [m].
+    rotor_speed : float, optional
+        Nominal rotor speed [rad/s]; default none.
+    name : str
+
+    Returns
+    -------
+    Blade
     """
     r = np.array([root, root + length])
     edge = flap_stiffness if edge_stiffness is None else edge_stiffness

@@ -215,8 +215,20 @@ def _root_model(table, where):
 
 
 def load_configurations(path=None):
-    """All configurations of a TOML file or shipped set (default: the
-    shipped default set; :func:`configurations_path`)."""
+    """All configurations of a TOML file or shipped set.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        A configurations TOML or the name of a shipped set (``default``,
+        ``calibrated``); default the shipped default set
+        (:func:`configurations_path`).
+
+    Returns
+    -------
+    dict
+        Name -> :class:`Configuration`, in the file's order.
+    """
     path = configurations_path(path)
     doc = read_toml(path)
     roms = {name: _root_model(table, f"{path}: attachment.{name}")
@@ -263,7 +275,19 @@ def load_configurations(path=None):
 
 
 def get_configuration(name, path=None):
-    """The configuration called ``name`` (case-sensitive)."""
+    """The configuration called ``name``.
+
+    Parameters
+    ----------
+    name : str
+        Configuration name (case-sensitive), e.g. ``"Mod"``.
+    path : str or pathlib.Path, optional
+        As for :func:`load_configurations`.
+
+    Returns
+    -------
+    Configuration
+    """
     configs = load_configurations(path)
     if name not in configs:
         raise InputError.of("config", name, f"no configuration '{name}' "

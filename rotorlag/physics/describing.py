@@ -95,11 +95,27 @@ def _check(amplitude, frequency):
 
 def spring_equivalent(spring, amplitude, bias=0.0, frequency=1.0,
                       samples=512):
-    """Describing function of a memoryless spring law (``spring.torque``)
-    about ``bias`` [rad] at ``amplitude`` [rad]: ``k_eq`` by the Fourier
-    integral over ``samples`` points, ``c_eq = 0``, ``mean`` the mean of
-    ``M`` over the cycle less ``M(bias)`` (the shift of the equilibrium
-    torque a biased nonlinear spring makes)."""
+    """Describing function of a memoryless spring law: ``k_eq`` by the Fourier
+    integral, ``c_eq = 0``, ``mean`` the mean of ``M`` over the cycle less
+    ``M(bias)`` (the shift of the equilibrium torque a biased nonlinear
+    spring makes).
+
+    Parameters
+    ----------
+    spring : rotorlag.physics.friction.NonlinearSpring or LinearSpring
+    amplitude : float
+        Joint angle amplitude [rad].
+    bias : float
+        Centre of the cycle [rad].
+    frequency : float
+        Of the cycle [rad/s].
+    samples : int
+        Points of the Fourier integral.
+
+    Returns
+    -------
+    Equivalent
+    """
     _check(amplitude, frequency)
     theta = _cycle(samples)
     torque = np.asarray(spring.torque(bias + amplitude * np.sin(theta)))
@@ -109,8 +125,22 @@ def spring_equivalent(spring, amplitude, bias=0.0, frequency=1.0,
 
 
 def jenkins_phase(k, slip, amplitude):
-    """The sticking phase ``beta`` [rad] of each half cycle of a Jenkins
-    element (pi when it never slips)."""
+    """The sticking phase ``beta`` of each half cycle of a Jenkins element.
+
+    Parameters
+    ----------
+    k : float or array_like
+        Spring stiffness [N m/rad].
+    slip : float or array_like
+        Slip torque [N m].
+    amplitude : float
+        Joint angle amplitude [rad].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        ``beta`` [rad]; pi when it never slips.
+    """
     u_s = slip / k
     if amplitude <= u_s:
         return math.pi
@@ -119,8 +149,23 @@ def jenkins_phase(k, slip, amplitude):
 
 def jenkins_equivalent(k, slip, amplitude, frequency=1.0):
     """Describing function of one Jenkins element (closed form, module
-    docstring): ``k`` [N m/rad], ``slip`` [N m], ``amplitude`` [rad],
-    ``frequency`` [rad/s]."""
+    docstring).
+
+    Parameters
+    ----------
+    k : float
+        Spring stiffness [N m/rad].
+    slip : float
+        Slip torque [N m].
+    amplitude : float
+        Joint angle amplitude [rad].
+    frequency : float
+        Of the cycle [rad/s].
+
+    Returns
+    -------
+    Equivalent
+    """
     _check(amplitude, frequency)
     beta = jenkins_phase(k, slip, amplitude)
     if beta == math.pi:
@@ -132,9 +177,23 @@ def jenkins_equivalent(k, slip, amplitude, frequency=1.0):
 
 
 def iwan_equivalent(iwan, amplitude, frequency=1.0, slip=None):
-    """Describing function of an Iwan model (:class:`rotorlag.physics.friction.Iwan`;
-    ``slip`` overrides its slip torques [N m]): the sum of its Jenkins
-    elements, sticking while all of them stick."""
+    """Describing function of an Iwan model: the sum of its Jenkins elements,
+    sticking while all of them stick.
+
+    Parameters
+    ----------
+    iwan : rotorlag.physics.friction.Iwan
+    amplitude : float
+        Joint angle amplitude [rad].
+    frequency : float
+        Of the cycle [rad/s].
+    slip : array_like, optional
+        Slip torques overriding the model's [N m].
+
+    Returns
+    -------
+    Equivalent
+    """
     _check(amplitude, frequency)
     limits = iwan.slip if slip is None else slip
     parts = [jenkins_equivalent(k, t, amplitude, frequency)
@@ -150,10 +209,27 @@ def _cycle(samples=512):
 
 
 def cycle_centre(spring, amplitude, bias, static_stiffness, samples=512):
-    """The centre ``c`` [rad] of a cycle of ``amplitude`` [rad] whose mean
-    spring torque balances the static load at ``bias`` [rad], the rest of
-    the structure acting as ``static_stiffness`` [N m/rad] (module
-    docstring); ``bias`` for a spring that is odd about it."""
+    """The centre ``c`` of a cycle whose mean spring torque balances the static
+    load at ``bias``, the rest of the structure acting as
+    ``static_stiffness`` (module docstring).
+
+    Parameters
+    ----------
+    spring : rotorlag.physics.friction.NonlinearSpring or LinearSpring
+    amplitude : float
+        Joint angle amplitude [rad].
+    bias : float
+        Joint angle of the static equilibrium [rad].
+    static_stiffness : float
+        Stiffness of the rest of the structure at the joint [N m/rad].
+    samples : int
+        Points of the Fourier integral.
+
+    Returns
+    -------
+    float
+        ``c`` [rad]; ``bias`` for a spring that is odd about it.
+    """
     sine = np.sin(_cycle(samples))
     target = float(spring.torque(bias))
 
@@ -173,10 +249,30 @@ def cycle_centre(spring, amplitude, bias, static_stiffness, samples=512):
 
 def joint_equivalent(spring, iwan, amplitude, bias=0.0, frequency=1.0,
                      slip=None, static_stiffness=None):
-    """Describing function of the whole joint (spring and Iwan model in
-    parallel; either may be None) about ``bias`` [rad]; with
-    ``static_stiffness`` [N m/rad] about the cycle's balanced centre
-    (:func:`cycle_centre`, returned as ``centre``)."""
+    """Describing function of the whole joint, spring and Iwan model in
+    parallel.
+
+    Parameters
+    ----------
+    spring : NonlinearSpring, LinearSpring or None
+    iwan : rotorlag.physics.friction.Iwan or None
+    amplitude : float
+        Joint angle amplitude [rad].
+    bias : float
+        Centre of the cycle [rad].
+    frequency : float
+        Of the cycle [rad/s].
+    slip : array_like, optional
+        Slip torques overriding the Iwan model's [N m].
+    static_stiffness : float, optional
+        Stiffness of the rest of the structure at the joint [N m/rad]: the
+        cycle is then about its balanced centre (:func:`cycle_centre`,
+        returned as ``centre``).
+
+    Returns
+    -------
+    Equivalent
+    """
     _check(amplitude, frequency)
     centre = bias
     if spring is not None and static_stiffness is not None:

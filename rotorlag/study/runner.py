@@ -330,27 +330,60 @@ def run_study(out, configs=None, collectives_deg=None, forces_n=None, *,
               restart=False):
     """Run (or resume) a release-test study into the directory ``out``.
 
-    ``configs`` names (default :data:`rotorlag.inputs.configurations.
-    NAMES`), ``collectives_deg`` [deg] (default 8 to 20 by 1), ``forces_n``
-    [N] (default 150 and 1000); ``quick`` changes the defaults to
-    :data:`rotorlag.study.grid.QUICK`. ``blade`` a path or
-    :class:`rotorlag.inputs.blade.Blade` (default: the shipped blade),
-    ``configurations_file`` a TOML or shipped set (default: the shipped
-    default), ``steps_per_period`` (default 200), ``periods`` (default 3),
-    ``dynamic_inflow`` (Pitt-Peters; default frozen) and ``trim_state``
-    (:data:`rotorlag.physics.friction.TRIM_STATES`) of each release test;
-    ``decay_periods`` the cap of the records until decay of the friction
-    configurations (None: no record until decay). ``workers`` local
-    processes (default ``os.cpu_count()``; 1 runs in this process) or
-    ``scheduler`` the address of a Dask scheduler. ``progress``: a bar on a
-    terminal, one line per point otherwise (stderr). ``restart`` discards
-    the points of an earlier study in ``out``.
+    Parameters
+    ----------
+    out : str or pathlib.Path
+        The study's directory (``points/``, ``study.json``, ``summary.csv``).
+    configs : sequence of str, optional
+        Configuration names; default :data:`rotorlag.inputs.configurations.
+        NAMES`.
+    collectives_deg : sequence of float, optional
+        Collective pitch [deg]; default 8 to 20 by 1.
+    forces_n : sequence of float, optional
+        Tip forces [N]; default 150 and 1000.
+    workers : int, optional
+        Local processes; default ``os.cpu_count()``; 1 runs in this
+        process.
+    scheduler : str, optional
+        Address of a Dask scheduler instead of local processes.
+    blade : str, pathlib.Path or rotorlag.inputs.blade.Blade, optional
+        Default: the shipped blade.
+    configurations_file : str or pathlib.Path, optional
+        A configurations TOML or shipped set; default the shipped default.
+    steps_per_period : int, optional
+        Time steps a linearized lag period; default 200.
+    periods : float, optional
+        Identification window [periods of the motion]; default 3.
+    n_elements : int
+        Flexible beam elements.
+    dynamic_inflow : bool
+        Pitt-Peters inflow in the integration (default frozen).
+    trim_state : str
+        :data:`rotorlag.physics.friction.TRIM_STATES`.
+    decay_periods : float or None
+        Cap of the records until decay of the friction configurations
+        [periods]; None: no record until decay.
+    quick : bool
+        The defaults of :data:`rotorlag.study.grid.QUICK` (30 points, 100
+        steps a period).
+    progress : bool
+        A bar on a terminal, one line per point otherwise (stderr).
+    restart : bool
+        Discard the points of an earlier study in ``out``.
 
-    Returns a :class:`StudyRecords` list, one record per point of the grid
-    (sorted as :func:`rotorlag.study.grid.grid`). Raises
-    :class:`rotorlag.errors.InputError` (:class:`StudyError` among them)
-    for bad inputs or a directory holding a study with other settings, and
-    :class:`StudyInterrupted` on Ctrl-C (finished points are kept).
+    Returns
+    -------
+    StudyRecords
+        One record per point of the grid (sorted as
+        :func:`rotorlag.study.grid.grid`).
+
+    Raises
+    ------
+    rotorlag.errors.InputError
+        For bad inputs (:class:`StudyError` among them) or a directory
+        holding a study with other settings.
+    StudyInterrupted
+        On Ctrl-C (finished points are kept).
     """
     out = Path(out)
     defaults = QUICK if quick else {

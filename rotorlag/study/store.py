@@ -81,7 +81,17 @@ def load_settings(out_dir):
 
 def summary_rows(records):
     """One flat dict per record with :data:`SUMMARY_COLUMNS` (None where a
-    value does not apply or the point failed)."""
+    value does not apply or the point failed).
+
+    Parameters
+    ----------
+    records : sequence of dict
+        Point records (:func:`rotorlag.study.run_study`).
+
+    Returns
+    -------
+    list of dict
+    """
     rows = []
     for rec in records:
         inp, res = rec["inputs"], rec.get("result") or {}
