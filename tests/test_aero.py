@@ -14,6 +14,7 @@ from rotorlag.errors import BladeDataError
 from rotorlag.analysis.modal import modes_of
 from rotorlag.model.blade_model import BladeModel
 from rotorlag.model.roots import ClampedRoot
+from rotorlag.inputs.blade_file import load_blade
 from rotorlag.analysis.trim import closed_form_inflow, hover_trim
 
 R, CHORD, NB, OMEGA = 5.0, 0.3, 4, 40.0
@@ -275,3 +276,31 @@ def test_prandtl_tip_loss_against_blade_element_integral(deg):
                         n_elements=4)
     assert result.ct == pytest.approx(ct, rel=0.01)
     assert result.inflow_ratio == pytest.approx(lam, rel=0.01)
+
+
+def test_trim_does_not_accept_a_folded_branch(tmp_path):
+    # a blade of one's own (5.5 m, GJ 4.5e3 N m^2, the issue 16 walk-
+    # through): the first static solve of its trim at 10 deg, ramping
+    # Omega^2 from rest, converged on a branch folded back by 4 m with the
+    # tip twisted by -122 deg; BladeModel.try_static now refuses solutions
+    # beyond 1 rad or half the radius, the ramp takes smaller steps, and
+    # the trim is the small-deflection one (twist -2.4 deg, the same as a
+    # solve at that inflow from rest)
+    (tmp_path / "s.csv").write_text(
+        "r,mass_den,flp_stff,edge_stff,tor_stff,axial_stff\n"
+        "0.35,25.0,9.0e4,5.0e5,6.0e4,5.0e8\n0.80,14.0,2.5e4,2.5e5,1.5e4,2.0e8\n"
+        "1.50,9.0,1.6e4,3.2e5,6.0e3,1.2e8\n3.00,8.0,1.4e4,3.0e5,5.0e3,1.1e8\n"
+        "5.50,7.5,1.2e4,2.8e5,4.5e3,1.0e8\n")
+    (tmp_path / "a.csv").write_text("r,chord,twist,airfoil\n"
+                                    "1.00,0.32,0.0,NACA23012\n"
+                                    "5.50,0.32,-9.0,NACA23012\n")
+    (tmp_path / "b.toml").write_text(
+        'name = "walk-through"\nradius_m = 5.5\nrotor_speed_rad_s = 40.0\n'
+        'number_of_blades = 4\nroot_m = 0.35\nstructure = "s.csv"\n'
+        'aero = "a.csv"\n')
+    blade = load_blade(tmp_path / "b.toml")
+    trim = hover_trim(blade, math.radians(10))
+    assert abs(trim.tip_twist_deg) < 5 and abs(trim.tip_lag_m) < 0.1
+    assert 4e3 < trim.thrust_n < 9e3          # measured 6440 N
+    assert trim.inflow_ratio == pytest.approx(math.sqrt(trim.ct / 2),
+                                              rel=1e-5)

@@ -94,6 +94,12 @@ def residual_floor(mesh):
     return max(1e-6, np.finfo(float).eps * stiffest * mesh.n_elements)
 
 
+#: Largest node rotation [rad] and displacement [share of the radius] of
+#: an accepted static solution (:meth:`BladeModel.try_static`).
+MAX_STATIC_ROTATION = 1.0
+MAX_STATIC_DISPLACEMENT = 0.5
+
+
 def _simulation_settings(absolute_tolerance, tolerance=STATIC_TOLERANCE):
     ss = exu.SimulationSettings()
     ss.solution.file.write = False
@@ -540,17 +546,36 @@ class BladeModel:
         self.solved = True
 
     def try_static(self):
-        """One Newton solve from the current state; restores it on failure."""
+        """One Newton solve from the current state; restores it on failure.
+
+        A converged solution with a node turned by more than
+        :data:`MAX_STATIC_ROTATION` from its reference, or moved by more
+        than :data:`MAX_STATIC_DISPLACEMENT` of the blade radius, is a
+        failure too: a branch Newton jumped to from a far start (measured:
+        a blade of 5.5 m with GJ 4.5e3 N m^2, trimmed at 10 deg from
+        rest, converged folded back by 4 m with the tip twisted by -122
+        deg), not the equilibrium of a rotor blade."""
         saved = self.mbs.systemData.GetODE2Coordinates(
             configuration=exu.ConfigurationType.Initial)
+        root_state = self.root.state()
         try:
             self.mbs.SolveStatic(self.settings, updateInitialValues=True,
                                  showHints=False, showCausingItems=False)
-            return True
         except exu.SolverError:
             self.mbs.systemData.SetODE2Coordinates(
                 saved, configuration=exu.ConfigurationType.Initial)
             return False
+        q = self.node_coordinates()
+        if (np.abs(q[:, 3:]).max() > MAX_STATIC_ROTATION
+                or np.linalg.norm(q[:, :3], axis=1).max()
+                > MAX_STATIC_DISPLACEMENT * self.blade.radius):
+            for configuration in (exu.ConfigurationType.Initial,
+                                  exu.ConfigurationType.Current):
+                self.mbs.systemData.SetODE2Coordinates(
+                    saved, configuration=configuration)
+            self.root.restore(root_state)
+            return False
+        return True
 
     def jacobians(self):
         """Mass, stiffness, damping and constraint Jacobian at the current

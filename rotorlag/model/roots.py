@@ -92,12 +92,14 @@ class Root:
         return 0
 
     def state(self):
-        """The root's own path-dependent state (copies), for
-        :meth:`restore` on another model of the same root."""
+        """The root's own path-dependent state (copies) and the number of
+        committed states recorded, for :meth:`restore` on this model or
+        another model of the same root."""
         return {}
 
     def restore(self, state):
-        """Take over a :meth:`state`."""
+        """Take over a :meth:`state` (committed states recorded after it
+        are dropped)."""
 
     def records(self, start=0):
         """Committed states from entry ``start`` on as arrays (see
@@ -318,10 +320,14 @@ class JointRoot(_PivotRoot):
 
     def state(self):
         t = self.torque
-        return {name: getattr(t, name).copy()
-                for name in ("sliders", "work", "sticking", "slip")}
+        state = {name: getattr(t, name).copy()
+                 for name in ("sliders", "work", "sticking", "slip")}
+        state["history"] = len(self.history)
+        return state
 
     def restore(self, state):
+        state = dict(state)
+        del self.history[state.pop("history"):]
         for name, value in state.items():
             setattr(self.torque, name, value.copy())
 
