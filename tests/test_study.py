@@ -326,8 +326,9 @@ def test_scheduler_without_dask(capsys, tmp_path, monkeypatch):
 
 
 def test_lin2_factor_is_resolved_once_and_kept(tmp_path, monkeypatch):
-    """The "auto" factor is computed in the parent before dispatch, stored
-    in study.json and reused by a rerun (no second computation)."""
+    """The "auto" factor is computed in the parent (while the workers run
+    the other configurations), stored in study.json and reused by a rerun
+    (no second computation)."""
     import rotorlag.analysis.lin2 as lin2
     calls = []
 
@@ -416,3 +417,31 @@ def test_dynamic_inflow_is_a_study_setting(capsys, tmp_path):
                                                     rel=0.02)
     code, stdout, err = run(capsys, *argv)          # without the option
     assert code == 2 and "dynamic_inflow" in err
+
+
+def test_the_forces_of_a_collective_share_one_trim(tmp_path, monkeypatch):
+    """A study task is a configuration and collective: one trim and
+    locked-joint reference for all its forces (issue 14), each point
+    still its own record."""
+    import rotorlag.study.executors as executors
+    trims = []
+    real = executors.trim_reference
+
+    def counted(blade, config, collective, *args):
+        trims.append((config.name, collective))
+        return real(blade, config, collective, *args)
+
+    monkeypatch.setattr(executors, "trim_reference", counted)
+    records = run_study(tmp_path / "shared", configs=["Lin", "ModNoFrict"],
+                        collectives_deg=[8.0, 20.0], forces_n=[150.0, -150.0],
+                        workers=1, **FAST)
+    assert len(records) == 8 and all(r["status"] == "ok" for r in records)
+    assert len(trims) == 4 == len(set(trims))
+    # both forces report the same trim and locked-joint reference
+    by = {(r["inputs"]["config"], r["inputs"]["collective_deg"],
+           r["inputs"]["force_n"]): r["result"] for r in records}
+    for c in ("Lin", "ModNoFrict"):
+        for a in (8.0, 20.0):
+            assert by[(c, a, 150.0)]["trim"] == by[(c, a, -150.0)]["trim"]
+            assert by[(c, a, 150.0)]["linearized"] == by[(c, a, -150.0)][
+                "linearized"]
