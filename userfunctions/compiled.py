@@ -56,14 +56,6 @@ def _rotation(a0, a1, a2, r, g):
 
 
 @njit(cache=True)
-def _mv(m, v):
-    """3x3 matrix times vector (``@`` on 3-vectors calls BLAS in numba)."""
-    return np.array([m[0, 0] * v[0] + m[0, 1] * v[1] + m[0, 2] * v[2],
-                     m[1, 0] * v[0] + m[1, 1] * v[1] + m[1, 2] * v[2],
-                     m[2, 0] * v[0] + m[2, 1] * v[1] + m[2, 2] * v[2]])
-
-
-@njit(cache=True)
 def _mtv(m, v):
     """Transposed 3x3 matrix times vector."""
     return np.array([m[0, 0] * v[0] + m[1, 0] * v[1] + m[2, 0] * v[2],
@@ -72,25 +64,18 @@ def _mtv(m, v):
 
 
 @njit(cache=True)
-def _mm(a, b):
-    """3x3 matrix product."""
-    out = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
-    return out
-
-
-@njit(cache=True)
-def _cross(a, b):
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                     a[0] * b[1] - a[1] * b[0]])
+def _x(a0, a1, a2, b0, b1, b2):
+    """Cross product of two 3-vectors given by components (a tuple: no
+    array to allocate)."""
+    return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
 
 
 @njit(cache=True)
 def rotating_forces(q, q_t, reference_positions, reference_rotations,
                     first_moment, second_moment, rotor_speed):
-    """:meth:`RotatingFrameLoads.forces` for one state (6 n,)."""
+    """:meth:`RotatingFrameLoads.forces` for one state (6 n,), in scalar
+    arithmetic (the small arrays of the vector form were most of its
+    cost)."""
     n = reference_positions.shape[0]
     out = np.empty(6 * n)
     r = np.empty((3, 3))
@@ -100,19 +85,52 @@ def rotating_forces(q, q_t, reference_positions, reference_rotations,
         _rotation(reference_rotations[i, 0] + q[k + 3],
                   reference_rotations[i, 1] + q[k + 4],
                   reference_rotations[i, 2] + q[k + 5], r, g)
-        w = _mv(g, q_t[k + 3:k + 6])
-        big_w = r[2, :] * rotor_speed                   # R^T Omega
-        v_body = _mtv(r, q_t[k:k + 3])
-        y_body = _mtv(r, reference_positions[i] + q[k:k + 3])
-        chi = first_moment[i]
-        force_body = (2.0 * _cross(big_w, _cross(w, chi))
-                      + _cross(big_w, _cross(big_w, chi)))
-        sw = _mv(second_moment[i], big_w)
-        torque = (-_cross(chi, 2.0 * _cross(big_w, v_body)
-                          + _cross(big_w, _cross(big_w, y_body)))
-                  - 2.0 * _cross(sw, w) - _cross(sw, big_w))
-        out[k:k + 3] = -_mv(r, force_body)
-        out[k + 3:k + 6] = _mtv(g, torque)
+        a0, a1, a2 = q_t[k + 3], q_t[k + 4], q_t[k + 5]
+        w0 = g[0, 0] * a0 + g[0, 1] * a1 + g[0, 2] * a2
+        w1 = g[1, 0] * a0 + g[1, 1] * a1 + g[1, 2] * a2
+        w2 = g[2, 0] * a0 + g[2, 1] * a1 + g[2, 2] * a2
+        W0, W1, W2 = (r[2, 0] * rotor_speed, r[2, 1] * rotor_speed,
+                      r[2, 2] * rotor_speed)              # R^T Omega
+        x0, x1, x2 = q_t[k], q_t[k + 1], q_t[k + 2]
+        v0 = r[0, 0] * x0 + r[1, 0] * x1 + r[2, 0] * x2
+        v1 = r[0, 1] * x0 + r[1, 1] * x1 + r[2, 1] * x2
+        v2 = r[0, 2] * x0 + r[1, 2] * x1 + r[2, 2] * x2
+        x0 = reference_positions[i, 0] + q[k]
+        x1 = reference_positions[i, 1] + q[k + 1]
+        x2 = reference_positions[i, 2] + q[k + 2]
+        y0 = r[0, 0] * x0 + r[1, 0] * x1 + r[2, 0] * x2
+        y1 = r[0, 1] * x0 + r[1, 1] * x1 + r[2, 1] * x2
+        y2 = r[0, 2] * x0 + r[1, 2] * x1 + r[2, 2] * x2
+        c0, c1, c2 = first_moment[i, 0], first_moment[i, 1], \
+            first_moment[i, 2]
+        # force_body = 2 W x (w x chi) + W x (W x chi)
+        e0, e1, e2 = _x(w0, w1, w2, c0, c1, c2)
+        e0, e1, e2 = _x(W0, W1, W2, e0, e1, e2)
+        h0, h1, h2 = _x(W0, W1, W2, c0, c1, c2)
+        h0, h1, h2 = _x(W0, W1, W2, h0, h1, h2)
+        f0, f1, f2 = 2.0 * e0 + h0, 2.0 * e1 + h1, 2.0 * e2 + h2
+        sm = second_moment[i]
+        s0 = sm[0, 0] * W0 + sm[0, 1] * W1 + sm[0, 2] * W2     # S W
+        s1 = sm[1, 0] * W0 + sm[1, 1] * W1 + sm[1, 2] * W2
+        s2 = sm[2, 0] * W0 + sm[2, 1] * W1 + sm[2, 2] * W2
+        # torque = -chi x (2 W x v + W x (W x y)) - 2 (S W) x w
+        #          - (S W) x W
+        e0, e1, e2 = _x(W0, W1, W2, v0, v1, v2)
+        h0, h1, h2 = _x(W0, W1, W2, y0, y1, y2)
+        h0, h1, h2 = _x(W0, W1, W2, h0, h1, h2)
+        e0, e1, e2 = _x(c0, c1, c2, 2.0 * e0 + h0, 2.0 * e1 + h1,
+                        2.0 * e2 + h2)
+        h0, h1, h2 = _x(s0, s1, s2, w0, w1, w2)
+        d0, d1, d2 = _x(s0, s1, s2, W0, W1, W2)
+        t0 = -e0 - 2.0 * h0 - d0
+        t1 = -e1 - 2.0 * h1 - d1
+        t2 = -e2 - 2.0 * h2 - d2
+        out[k] = -(r[0, 0] * f0 + r[0, 1] * f1 + r[0, 2] * f2)
+        out[k + 1] = -(r[1, 0] * f0 + r[1, 1] * f1 + r[1, 2] * f2)
+        out[k + 2] = -(r[2, 0] * f0 + r[2, 1] * f1 + r[2, 2] * f2)
+        out[k + 3] = g[0, 0] * t0 + g[1, 0] * t1 + g[2, 0] * t2
+        out[k + 4] = g[0, 1] * t0 + g[1, 1] * t1 + g[2, 1] * t2
+        out[k + 5] = g[0, 2] * t0 + g[1, 2] * t1 + g[2, 2] * t2
     return out
 
 
@@ -146,12 +164,18 @@ def _coefficients(alpha, mach, p, kind, linear, alphas, n_alpha, machs,
         j = min(max(np.searchsorted(machs[p, :nm], m, side="right") - 1, 0),
                 nm - 2)
         w = (m - machs[p, j]) / (machs[p, j + 1] - machs[p, j])
-    out = np.empty(3)
-    for c in range(3):
-        lo = _interp(a, alphas[p], tables[p, c, j], na)
-        out[c] = lo if nm == 1 else (1.0 - w) * lo + w * _interp(
-            a, alphas[p], tables[p, c, j + 1], na)
-    return out[0], out[1], out[2]
+    return (_blend(a, alphas[p], tables[p, 0], j, w, na, nm),
+            _blend(a, alphas[p], tables[p, 1], j, w, na, nm),
+            _blend(a, alphas[p], tables[p, 2], j, w, na, nm))
+
+
+@njit(cache=True)
+def _blend(a, alphas, table, j, w, na, nm):
+    """One coefficient of a table polar: interpolated in alpha in Mach
+    block j, blended with block j + 1 by w."""
+    lo = _interp(a, alphas, table[j], na)
+    return lo if nm == 1 else (1.0 - w) * lo + w * _interp(
+        a, alphas, table[j + 1], na)
 
 
 @njit(cache=True)
@@ -161,29 +185,51 @@ def aero_forces(q, q_t, segment_reference_positions,
                 density, lift_factor, chord, width, polar_index, kind,
                 linear, alphas, n_alpha, machs, n_mach, tables,
                 speed_of_sound):
-    """:meth:`AeroLoads.forces` for one state (6 n,)."""
+    """:meth:`AeroLoads.forces` for one state (6 n,). Scalar arithmetic
+    in the segment loop: the small arrays of the vector form (15 a
+    segment) were most of its cost (30 us -> benchmarks/README.md)."""
     n = reference_rotations.shape[0]
     out = np.zeros(6 * n)
     moments = np.zeros((n, 3))
     r = np.empty((3, 3))
     g = np.empty((3, 3))
+    frame = np.empty((3, 3))
+    seg = np.empty(6)
+    seg_t = np.empty(6)
     for s in range(xi.shape[0]):
         a, b, t = node_a[s], node_b[s], xi[s]
         ka, kb = 6 * a, 6 * b
-        seg = (1.0 - t) * q[ka:ka + 6] + t * q[kb:kb + 6]
-        seg_t = (1.0 - t) * q_t[ka:ka + 6] + t * q_t[kb:kb + 6]
+        for j in range(6):
+            seg[j] = (1.0 - t) * q[ka + j] + t * q[kb + j]
+            seg_t[j] = (1.0 - t) * q_t[ka + j] + t * q_t[kb + j]
         _rotation(segment_reference_rotations[s, 0] + seg[3],
                   segment_reference_rotations[s, 1] + seg[4],
                   segment_reference_rotations[s, 2] + seg[5], r, g)
-        omega = _mv(g, seg_t[3:])
-        arm = _mv(r, offset[s])
-        position = segment_reference_positions[s] + seg[:3] + arm
-        velocity = seg_t[:3] + _mv(r, _cross(omega, offset[s]))
-        frame = _mm(r, chord_rotation[s])
-        air = np.array([rotor_speed * position[1], -rotor_speed * position[0],
-                        -inflow]) - velocity
-        u = _mtv(frame, air)
-        uy, uz = u[1], u[2]
+        w0 = g[0, 0] * seg_t[3] + g[0, 1] * seg_t[4] + g[0, 2] * seg_t[5]
+        w1 = g[1, 0] * seg_t[3] + g[1, 1] * seg_t[4] + g[1, 2] * seg_t[5]
+        w2 = g[2, 0] * seg_t[3] + g[2, 1] * seg_t[4] + g[2, 2] * seg_t[5]
+        o0, o1, o2 = offset[s, 0], offset[s, 1], offset[s, 2]
+        arm0 = r[0, 0] * o0 + r[0, 1] * o1 + r[0, 2] * o2
+        arm1 = r[1, 0] * o0 + r[1, 1] * o1 + r[1, 2] * o2
+        arm2 = r[2, 0] * o0 + r[2, 1] * o1 + r[2, 2] * o2
+        p0 = segment_reference_positions[s, 0] + seg[0] + arm0
+        p1 = segment_reference_positions[s, 1] + seg[1] + arm1
+        c0 = w1 * o2 - w2 * o1                    # omega x offset
+        c1 = w2 * o0 - w0 * o2
+        c2 = w0 * o1 - w1 * o0
+        v0 = seg_t[0] + (r[0, 0] * c0 + r[0, 1] * c1 + r[0, 2] * c2)
+        v1 = seg_t[1] + (r[1, 0] * c0 + r[1, 1] * c1 + r[1, 2] * c2)
+        v2 = seg_t[2] + (r[2, 0] * c0 + r[2, 1] * c1 + r[2, 2] * c2)
+        cr = chord_rotation[s]
+        for i in range(3):
+            for j in range(3):
+                frame[i, j] = (r[i, 0] * cr[0, j] + r[i, 1] * cr[1, j]
+                               + r[i, 2] * cr[2, j])
+        air0 = rotor_speed * p1 - v0
+        air1 = -rotor_speed * p0 - v1
+        air2 = -inflow - v2
+        uy = frame[0, 1] * air0 + frame[1, 1] * air1 + frame[2, 1] * air2
+        uz = frame[0, 2] * air0 + frame[1, 2] * air1 + frame[2, 2] * air2
         speed2 = uy * uy + uz * uz
         speed = math.sqrt(speed2)
         cl, cd, cm = _coefficients(math.atan2(uz, -uy),
@@ -193,15 +239,27 @@ def aero_forces(q, q_t, segment_reference_positions,
         q_dr = 0.5 * density * chord[s] * width[s]
         lift = q_dr * lift_factor[s] * cl * speed
         drag = q_dr * cd * speed
-        f_section = np.array([0.0, lift * uz + drag * uy,
-                              -lift * uy + drag * uz])
-        force = _mv(frame, f_section)
-        moment = frame[:, 0] * (q_dr * chord[s] * cm * speed2) \
-            + _cross(arm, force)
-        out[ka:ka + 3] += (1.0 - t) * force
-        out[kb:kb + 3] += t * force
-        moments[a] += (1.0 - t) * moment
-        moments[b] += t * moment
+        fy = lift * uz + drag * uy
+        fz = -lift * uy + drag * uz
+        f0 = frame[0, 0] * 0.0 + frame[0, 1] * fy + frame[0, 2] * fz
+        f1 = frame[1, 0] * 0.0 + frame[1, 1] * fy + frame[1, 2] * fz
+        f2 = frame[2, 0] * 0.0 + frame[2, 1] * fy + frame[2, 2] * fz
+        pitching = q_dr * chord[s] * cm * speed2
+        m0 = frame[0, 0] * pitching + (arm1 * f2 - arm2 * f1)
+        m1 = frame[1, 0] * pitching + (arm2 * f0 - arm0 * f2)
+        m2 = frame[2, 0] * pitching + (arm0 * f1 - arm1 * f0)
+        out[ka] += (1.0 - t) * f0
+        out[ka + 1] += (1.0 - t) * f1
+        out[ka + 2] += (1.0 - t) * f2
+        out[kb] += t * f0
+        out[kb + 1] += t * f1
+        out[kb + 2] += t * f2
+        moments[a, 0] += (1.0 - t) * m0
+        moments[a, 1] += (1.0 - t) * m1
+        moments[a, 2] += (1.0 - t) * m2
+        moments[b, 0] += t * m0
+        moments[b, 1] += t * m1
+        moments[b, 2] += t * m2
     for i in range(n):
         k = 6 * i
         _rotation(reference_rotations[i, 0] + q[k + 3],
