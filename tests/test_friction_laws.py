@@ -197,3 +197,17 @@ def test_scalar_torques_equal_the_array_laws():
     for a in np.linspace(-0.01, 0.01, 401):
         assert iwan.torque_of(float(a), sliders, iwan.slip) == pytest.approx(
             iwan.step(a, np.array(sliders))[0], rel=1e-12, abs=1e-9)
+
+
+def test_scalar_step_is_the_return_mapping_to_the_bit():
+    # Iwan.step_of (the per-step commit, Python floats) against the numpy
+    # Iwan.step on random angles, committed sliders and slip torques
+    iwan = Iwan((1.5e5, 6.0e4, 2.0e4), (37.3, 150.0, 400.0))
+    rng = np.random.default_rng(0)
+    for _ in range(500):
+        angle = rng.normal(0.0, 0.004)
+        sliders = rng.normal(0.0, 0.003, 3)
+        slip = np.array(iwan.slip) * rng.uniform(0.5, 1.5, 3)
+        _, new, _, stick, work = iwan.step(angle, sliders, slip)
+        assert iwan.step_of(angle, sliders.tolist(), slip.tolist()) == (
+            new.tolist(), stick.tolist(), work.tolist())

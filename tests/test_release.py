@@ -400,24 +400,27 @@ def test_recorded_shape_and_animation(blade, configs, tmp_path):
 
 def test_reused_load_jacobian_moves_results_by_the_newton_tolerance(
         blade, configs, monkeypatch):
-    # the time integration keeps the Jacobian of the airloads and rotating-
-    # frame loads between steps (userfunctions.batched.reused_jacobian); it
-    # changes how fast Newton converges, not where: against derivatives
-    # fresh at every request, at the point where the reuse saves most (20
-    # deg, 1000 N: Newton takes about 5 iterations a step), measured 7e-7
-    # (frequency) and 3e-5 (damping) relative
+    # static solves keep the Jacobian of the airloads and rotating-frame
+    # loads from their first Newton iteration, the time integration from
+    # step to step (userfunctions.batched.reused_jacobian); it changes how
+    # fast Newton converges, not where: against derivatives fresh at every
+    # request, at the point where the reuse saves most (20 deg, 1000 N:
+    # Newton takes about 5 iterations a step), measured 7e-7 (frequency)
+    # and 3e-5 (damping) relative
     config = configs["Lin"]
     run = lambda: release_test(blade, config, math.radians(20), 1000.0,
                                periods=1.5, steps_per_period=100)
     reused = run()
     monkeypatch.setattr(BatchedLoads, "reused_jacobian",
-                        lambda self: contextlib.nullcontext())
+                        lambda self, within="step": contextlib.nullcontext())
     fresh = run()
     for key, tol in (("frequency_hz", 1e-5), ("damping_ratio", 1e-3)):
         assert reused.identified[key] == pytest.approx(
             fresh.identified[key], rel=tol)
     assert reused.identified["frequency_hz"] != fresh.identified[
         "frequency_hz"]                        # the reuse was in effect
+    assert reused.potential_energy == pytest.approx(fresh.potential_energy,
+                                                    rel=1e-6)
 
 
 @pytest.mark.parametrize("name", ["Lin", "Mod"])

@@ -67,6 +67,8 @@ class JointTorque:
             self.sliders = np.full(self.friction.n, float(angle))
             self.sticking = np.ones(self.friction.n, dtype=bool)
             return
-        _, self.sliders, _, self.sticking, work = self.friction.step(
-            angle, self.sliders, self.slip)
+        sliders, sticking, work = self.friction.step_of(
+            float(angle), self.sliders.tolist(), self.slip.tolist())
+        self.sliders = np.array(sliders)
+        self.sticking = np.array(sticking)
         self.work = self.work + work

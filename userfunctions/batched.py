@@ -26,7 +26,7 @@ class BatchedLoads:
     calls = 0
     refreshed = 0               # derivatives computed (Jacobian requests)
     bandwidth = None            # None: dense (every coordinate on its own)
-    reuse = False               # see :meth:`reused_jacobian`
+    reuse = None                # see :meth:`reused_jacobian`
     _derivatives = None
     _jacobian_time = None
 
@@ -103,8 +103,8 @@ class BatchedLoads:
         """Exudyn's Jacobian of the left-hand side: the forces are on the
         right, so ``-(fODE2 df/dq + fODE2_t df/dq_t)``."""
         self.calls += 1
-        if not (self.reuse and self._derivatives is not None
-                and t != self._jacobian_time):
+        if (self.reuse is None or self._derivatives is None
+                or (self.reuse == "step" and t == self._jacobian_time)):
             self._derivatives = self.derivatives(q, q_t)
             self.refreshed += 1
         self._jacobian_time = t
@@ -112,18 +112,21 @@ class BatchedLoads:
         return -(fODE2 * d_q + fODE2_t * d_v)
 
     @contextlib.contextmanager
-    def reused_jacobian(self):
+    def reused_jacobian(self, within="step"):
         """Within: the derivatives of the loads are kept from one Jacobian
-        request to the next, and recomputed only when Newton asks twice in
-        the same step (it then converges badly). For a time integration,
-        whose steps move the state little: the Jacobian decides how fast
-        Newton converges, not where (the residual is exact), and Exudyn
-        recomputes the beams' part itself."""
-        self.reuse, self._derivatives = True, None
+        request to the next. ``within="step"`` (a time integration, whose
+        steps move the state little): recomputed when Newton asks twice in
+        the same step (it then converges badly); ``"solve"`` (one static
+        solve): computed at its first Newton iteration and kept for the
+        others. The Jacobian decides how fast Newton converges, not where
+        (the residual is exact), and Exudyn recomputes the beams' part
+        itself. Outside (linearizations) they are computed at every
+        request."""
+        self.reuse, self._derivatives = within, None
         try:
             yield
         finally:
-            self.reuse, self._derivatives = False, None
+            self.reuse, self._derivatives = None, None
 
 
 class SummedLoads(BatchedLoads):

@@ -559,8 +559,9 @@ class BladeModel:
             configuration=exu.ConfigurationType.Initial)
         root_state = self.root.state()
         try:
-            self.mbs.SolveStatic(self.settings, updateInitialValues=True,
-                                 showHints=False, showCausingItems=False)
+            with self.loads.reused_jacobian("solve"):
+                self.mbs.SolveStatic(self.settings, updateInitialValues=True,
+                                     showHints=False, showCausingItems=False)
         except exu.SolverError:
             self.mbs.systemData.SetODE2Coordinates(
                 saved, configuration=exu.ConfigurationType.Initial)

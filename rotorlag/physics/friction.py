@@ -221,6 +221,23 @@ class Iwan:
         work = limit * np.abs(new - sliders)
         return element.sum(), new, element, stick, work
 
+    def step_of(self, angle, sliders, slip):
+        """:meth:`step` for one angle [rad] in Python floats, from the
+        committed ``sliders`` and ``slip`` torques (sequences): (new slider
+        angles, sticking flags, work of each slider [J]) as lists. The
+        post-step commit calls it every step; numpy's overhead on a few
+        sliders was most of its cost (29 us against 4 us)."""
+        new, stick, work = [], [], []
+        for k, z, limit in zip(self.k, sliders, slip):
+            trial = k * (angle - z)
+            sticks = abs(trial) <= limit
+            moved = z if sticks else angle - min(max(trial, -limit),
+                                                  limit) / k
+            new.append(moved)
+            stick.append(sticks)
+            work.append(limit * abs(moved - z))
+        return new, stick, work
+
     def torque_of(self, angle, sliders, slip):
         """The torque of :meth:`step` alone, as a Python float, for one
         angle [rad], the committed ``sliders`` and ``slip`` torques."""
