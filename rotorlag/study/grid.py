@@ -13,7 +13,7 @@ from rotorlag.errors import StudyError
 DEFAULT_COLLECTIVES = tuple(float(c) for c in range(8, 21))
 DEFAULT_FORCES = (150.0, 1000.0)
 
-#: ``--quick``: a reduced grid and a coarser step (30 points, about 15 s
+#: ``--quick``: a reduced grid and a coarser step (30 points, about 11 s
 #: with 2 workers; docs/study.md). Also the fast setting of the case
 #: scripts' report.
 QUICK = {"collectives": (8.0, 14.0, 20.0), "forces": (150.0, 1000.0),
