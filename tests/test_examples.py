@@ -1,4 +1,5 @@
 """Case scripts and notebooks run (fast settings), so they never rot."""
+import ast
 import csv
 import json
 import re
@@ -208,3 +209,26 @@ def test_notebook_release_end_to_end_physics(executed):
     assert dissipated == pytest.approx(initial - loading, rel=0.05)
     residual = float(re.search(r"balance residual (\S+)%", text).group(1))
     assert abs(residual) < 1.0
+
+
+def test_notebook_study_and_report_physics(executed):
+    """Notebook 07: every point ok, a rerun computes nothing, the point
+    with too large a force is recorded as failed while the other runs;
+    Mod's friction work until decay falls with collective at 150 N and is
+    lower at 1000 N (the paper's Fig. 21 trends); verdicts counted."""
+    study, summary, rerun, report = printed(
+        executed["07_study_and_report.ipynb"])
+    assert study.startswith("18 points, 18 ok")
+    assert "computed 0 reused 18" in rerun
+    assert re.search(r"150\.0 ok", rerun) and \
+        re.search(r"12000\.0 failed InputError", rerun)
+    decay = {}
+    for line in summary.splitlines()[1:]:
+        cols = line.split()
+        if cols[0] == "Mod":
+            decay[(float(cols[1]), float(cols[2]))] = float(cols[7])
+    assert decay[(8, 150)] > decay[(14, 150)] > decay[(20, 150)]
+    assert all(decay[(c, 1000)] < decay[(c, 150)] for c in (8, 14, 20))
+    counts = ast.literal_eval(report.splitlines()[0])
+    from rotorlag.report.findings import FINDINGS
+    assert sum(counts.values()) == len(FINDINGS)
