@@ -52,8 +52,9 @@ def run_points(task):
     the trim once (:func:`rotorlag.analysis.release.trim_reference`), then
     the release test of each force from it; returns their records. Any
     exception becomes the record of its point with status ``failed`` (a
-    failed trim fails the point that tried it; the next one tries again).
-    ``task`` is ``(inputs of each point, blade, config)``."""
+    failed trim fails the point that tried it; the next one tries again;
+    the trim's time counts to the first point's wall time). ``task`` is
+    ``(inputs of each point, blade, config)``."""
     inputs_list, blade, config = task
     with one_blas_thread():
         return _run_points(inputs_list, blade, config)

@@ -462,7 +462,8 @@ def run_study(out, configs=None, collectives_deg=None, forces_n=None, *,
         for name in set(records) - set(done):
             del records[name]
         results = pool.results() if pool is not None else ()
-        # as they finish: each point is on disk at once
+        # as their tasks finish (a configuration and collective): each
+        # point is on disk at once
         for record in itertools.chain(failures,
                                       (record for _, batch in results
                                        for record in batch)):
