@@ -241,9 +241,9 @@ def aero_forces(q, q_t, segment_reference_positions,
         drag = q_dr * cd * speed
         fy = lift * uz + drag * uy
         fz = -lift * uy + drag * uz
-        f0 = frame[0, 0] * 0.0 + frame[0, 1] * fy + frame[0, 2] * fz
-        f1 = frame[1, 0] * 0.0 + frame[1, 1] * fy + frame[1, 2] * fz
-        f2 = frame[2, 0] * 0.0 + frame[2, 1] * fy + frame[2, 2] * fz
+        f0 = frame[0, 1] * fy + frame[0, 2] * fz     # frame @ (0, fy, fz)
+        f1 = frame[1, 1] * fy + frame[1, 2] * fz
+        f2 = frame[2, 1] * fy + frame[2, 2] * fz
         pitching = q_dr * chord[s] * cm * speed2
         m0 = frame[0, 0] * pitching + (arm1 * f2 - arm2 * f1)
         m1 = frame[1, 0] * pitching + (arm2 * f0 - arm0 * f2)

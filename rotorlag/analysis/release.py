@@ -45,7 +45,6 @@ import exudyn as exu
 
 from rotorlag.errors import InputError
 from rotorlag.physics.aero import AeroSettings
-from rotorlag.physics.friction import TRIM_STATES
 from rotorlag.model.dynamics import DYNAMIC_TOLERANCE, simulate
 from rotorlag.model.energy import ENERGIES, WORKS, EnergyBalance
 from rotorlag.physics.identification import SwingCounter, identify, per_cycle_decrement
@@ -407,9 +406,6 @@ def trim_reference(blade, config, collective, n_elements=9,
     -------
     Trimmed
     """
-    if trim_state not in TRIM_STATES:
-        raise InputError.of("trim_state", trim_state,
-                            f"expected one of {', '.join(TRIM_STATES)}")
     aero = AeroSettings(dynamic_inflow=dynamic_inflow)
     model = build_model(blade, config, None, collective, n_elements,
                         aero=aero)

@@ -562,21 +562,21 @@ class BladeModel:
             with self.loads.reused_jacobian("solve"):
                 self.mbs.SolveStatic(self.settings, updateInitialValues=True,
                                      showHints=False, showCausingItems=False)
+            q = self.node_coordinates()
+            if not (np.abs(q[:, 3:]).max() > MAX_STATIC_ROTATION
+                    or np.linalg.norm(q[:, :3], axis=1).max()
+                    > MAX_STATIC_DISPLACEMENT * self.blade.radius):
+                return True
         except exu.SolverError:
+            pass
+        # Newton failed or jumped: back to where it started (the root's
+        # commit of a rejected solution undone too)
+        for configuration in (exu.ConfigurationType.Initial,
+                              exu.ConfigurationType.Current):
             self.mbs.systemData.SetODE2Coordinates(
-                saved, configuration=exu.ConfigurationType.Initial)
-            return False
-        q = self.node_coordinates()
-        if (np.abs(q[:, 3:]).max() > MAX_STATIC_ROTATION
-                or np.linalg.norm(q[:, :3], axis=1).max()
-                > MAX_STATIC_DISPLACEMENT * self.blade.radius):
-            for configuration in (exu.ConfigurationType.Initial,
-                                  exu.ConfigurationType.Current):
-                self.mbs.systemData.SetODE2Coordinates(
-                    saved, configuration=configuration)
-            self.root.restore(root_state)
-            return False
-        return True
+                saved, configuration=configuration)
+        self.root.restore(root_state)
+        return False
 
     def jacobians(self):
         """Mass, stiffness, damping and constraint Jacobian at the current

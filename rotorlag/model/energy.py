@@ -163,8 +163,10 @@ class EnergyBalance:
         if not root.free_joint:
             return np.zeros(len(times))
         rec = root.records(self.history_start)
-        return _at(times, rec.get("time", []), root.joint_energies(
-            rec["angle"], rec["sliders"]) if rec else [], "joint")
+        if not rec:                   # nothing committed: none recorded
+            return _at(times, [], [], "joint")
+        return _at(times, rec["time"],
+                   root.joint_energies(rec["angle"], rec["sliders"]), "joint")
 
     def joint_energy(self):
         """Energy in the joint spring and the slider springs [J]."""
@@ -184,7 +186,8 @@ class EnergyBalance:
         now."""
         q, q_t = self._state()
         airloads = self.model.airloads
-        aero = airloads.forces_at(q, q_t) if airloads is not None else None
+        aero = (airloads.forces_at(q, q_t) if airloads is not None
+                else np.zeros(self.n))
         if self.model.integrating:
             strain = joint = np.nan
         else:
@@ -197,9 +200,7 @@ class EnergyBalance:
         strain and joint energy of the records as arrays (the energies left
         to the sensors filled in)."""
         t, q, q_t, aero, friction, strain, joint = (
-            np.array(column) for column in zip(*(
-                row[:3] + (np.zeros(self.n) if row[3] is None else row[3],)
-                + row[4:] for row in self.rows)))
+            np.array(column) for column in zip(*self.rows))
         pending = np.isnan(strain)
         if pending.any():
             strain[pending] = self._recorded_strain(t[pending])
