@@ -95,6 +95,7 @@ def blade_summary(blade, n_elements=9):
         "centrifugal_force_n": (blade.centrifugal_force()
                                 if blade.rotor_speed else None),
         "lock_number": blade.lock_number(),
+        "pitch_link_stiffness_nm_per_rad": blade.pitch_link_stiffness,
         "modes": [],
     }
     if blade.rotor_speed:
@@ -117,6 +118,9 @@ def _print_summary(s):
           f"{s['flap_inertia_kg_m2']:.1f} kg m^2")
     print(f"  centrifugal force {fmt(s['centrifugal_force_n'], '.4g')} N, "
           f"Lock number {fmt(s['lock_number'], '.2f')}")
+    k = s["pitch_link_stiffness_nm_per_rad"]
+    print("  pitch: rigid at the bearing" if k is None else
+          f"  pitch link {k:.6g} N m/rad at the bearing")
     if s["modes"]:
         print("  modes at nominal speed, collective 0, in vacuo:")
         for m in s["modes"]:

@@ -166,14 +166,14 @@ def test_energies_of_the_records_equal_the_direct_ones(undamped):
     # the energies after the run, all steps at once, the strain energy
     # from Exudyn's sensors and the joint energy from the root's committed
     # states: the same numbers as asking at each step (up to the order of
-    # the sums); blade with a tension-centre offset, so the axial springs
-    # are in it
+    # the sums); blade with a tension-centre offset and a pitch link, so the
+    # axial springs and the pitch link are in it
     t = undamped.structure
     blade = undamped.replace(structure=dataclasses.replace(
-        t, tc_offset=np.full_like(t.r, 0.005)))
+        t, tc_offset=np.full_like(t.r, 0.005)), pitch_link_stiffness=11145.0)
     model = build_model(blade, load_configurations()["Mod"], None,
                         math.radians(10), 9)
-    assert model.tension_springs
+    assert model.tension_springs and model.pitch_link is not None
     model.solve_static()
     model.set_tip_force([0.0, 300.0, 0.0])
     model.solve_static()

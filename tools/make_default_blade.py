@@ -26,8 +26,10 @@ Conventions that the hover trim depends on (docs/aerodynamics.md):
   compliance (11,145 N m/rad, TM-103867) is about 10 % of the hover
   tip-twist compliance and is lumped into this GJ through the frequency
   target (with the spring, GJ 4,360 N m^2 gives 3.49/rev, 3.50/rev needs
-  4,405 N m^2, and the hover thrust and tip twist move by under 1 %,
-  docs/aerodynamics.md).
+  4,405 N m^2). The hover thrust and tip twist move by under 1 % near
+  hover, but not at low and high collective, and the lag damping is
+  sensitive to where the compliance sits: docs/aerodynamics.md, "Torsion
+  and the pitch link" (``tools/pitch_link_variant.py``).
 - The tuning masses sit on the pitch axis: no chordwise position is
   published and the published section mass centre is at 24.4 % chord,
   i.e. at the quarter-chord reference axis.
@@ -216,7 +218,8 @@ def write(params, achieved):
         "# whose level is 4,360 N m^2; the root is rigid in pitch, so this GJ also",
         "# carries the control-system compliance: with TM-103867's 11,145 N m/rad",
         "# at the pitch bearing, 4,360 N m^2 gives 3.49/rev and 3.50/rev needs",
-        "# 4,405 N m^2, and the hover thrust and tip twist change by under 1 %),",
+        "# 4,405 N m^2; a separate pitch link changes the lag damping, see",
+        "# docs/aerodynamics.md, \"Torsion and the pitch link\"),",
         f"# airfoil mass = {params[3]:.6g} kg/m, chordwise radius of gyration = "
         f"{params[4]:.4g} chord",
         f"# (I_theta {pitch_inertia(blade):.4g} kg m^2). Achieved: "

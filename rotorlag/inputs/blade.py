@@ -320,7 +320,10 @@ class Blade:
     ``root`` is the radius where the modelled blade starts (clamped there or
     attached through the root model) and must be a station of the table or
     inside it; ``pitch_bearing`` is where collective pitch is applied
-    (everything outboard pitches); ``pivot`` is the lag pivot of the
+    (everything outboard pitches); ``pitch_link_stiffness`` [N m/rad] is
+    the torsional stiffness of the control system (pitch link and what
+    holds it) at the pitch bearing, None for a blade rigid in pitch there;
+    ``pivot`` is the lag pivot of the
     attachment model (None where there is none); ``mesh_stations`` are radii
     [m] that the finite-element mesh must have as nodes (put them where the
     properties change abruptly); ``precone`` [rad] tilts the blade axis
@@ -341,6 +344,7 @@ class Blade:
     damping: StructuralDamping = field(default_factory=StructuralDamping)
     mesh_stations: tuple = ()
     precone: float = 0.0
+    pitch_link_stiffness: float | None = None
     source: str = "<blade>"
 
     def __post_init__(self):
@@ -406,6 +410,13 @@ class Blade:
             raise BladeDataError(f"{src}: field 'precone_deg' = "
                                  f"{math.degrees(self.precone):.4g} deg is "
                                  f"implausible (more than 10 deg)")
+        k_link = self.pitch_link_stiffness
+        if k_link is not None and not 0 < k_link < 1e9:
+            raise BladeDataError(f"{src}: field "
+                                 f"'pitch_link_stiffness_nm_per_rad' = "
+                                 f"{k_link} must be positive and below 1e9 "
+                                 f"N m/rad (leave it out for a blade rigid "
+                                 f"in pitch at the bearing)")
         if self.damping.ratio < 0 or self.damping.ratio > 0.2:
             raise BladeDataError(f"{src}: field 'damping.ratio' = "
                                  f"{self.damping.ratio} must lie in [0, 0.2]")
@@ -552,7 +563,7 @@ def read_aero_table(path):
 _BLADE_KEYS = {"name", "radius_m", "rotor_speed_rad_s", "number_of_blades",
                "root_m", "pitch_bearing_m", "pivot_m", "structure", "aero",
                "point_mass", "tip", "damping", "mesh_stations_m",
-               "precone_deg"}
+               "precone_deg", "pitch_link_stiffness_nm_per_rad"}
 
 
 def _get(table, key, path, kind, default=None, required=False):
@@ -656,6 +667,8 @@ def read_blade(path):
         aero=aero, point_masses=masses, tip=tip, damping=damping,
         mesh_stations=mesh,
         precone=math.radians(_get(doc, "precone_deg", path, float, 0.0)),
+        pitch_link_stiffness=_get(doc, "pitch_link_stiffness_nm_per_rad",
+                                  path, float),
         source=str(path))
 
 

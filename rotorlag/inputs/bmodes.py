@@ -976,6 +976,10 @@ def _warn_unrepresentable(blade):
         _warn(f"{src}: the root attachment (pivot at {blade.pivot} m) cannot "
               f"be represented in BModes; the export is the blade clamped at "
               f"root = {blade.root} m")
+    if blade.pitch_link_stiffness is not None:
+        _warn(f"{src}: the pitch link ({blade.pitch_link_stiffness:g} N "
+              f"m/rad) cannot be represented in BModes; the export is the "
+              f"blade rigid in pitch at root = {blade.root} m")
     if blade.damping.ratio > 0:
         _warn(f"{src}: structural damping (ratio {blade.damping.ratio}) is "
               f"dropped: BModes computes undamped modes")

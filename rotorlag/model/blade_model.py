@@ -23,7 +23,10 @@ pitch bearing, and the whole modelled blade, root flexure included, lies
 outboard of it, so its principal axes pitch with the blade.
 
 The root is a separate strategy object (:class:`ClampedRoot` here; the root
-attachment model adds its own) so it can be swapped.
+attachment model adds its own) so it can be swapped. It is held by the
+model's *mount*: the ground, or, where the blade has a pitch-link
+stiffness, a pitch housing that turns about the pitch axis at the pitch
+bearing against the control system's torsional spring.
 """
 from __future__ import annotations
 
@@ -33,8 +36,11 @@ import exudyn as exu
 from exudyn.itemInterface import (LoadForceVector, MarkerBodyPosition,
                                   NodeRigidBodyRxyz,
                                   ObjectBeamGeometricallyExact,
+                                  MarkerBodyRigid,
                                   ObjectConnectorSpringDamper,
-                                  ObjectGenericODE2, ObjectRigidBody,
+                                  ObjectConnectorTorsionalSpringDamper,
+                                  ObjectGenericODE2, ObjectGround,
+                                  ObjectJointRevoluteZ, ObjectRigidBody,
                                   SensorBody, SensorObject)
 
 from userfunctions import RotatingFrameLoads
@@ -57,6 +63,11 @@ STATIC_TOLERANCE = 1e-6
 #: Share of an element's axial stiffness its beam keeps where the tension
 #: centre is off the beam line (the rest is the tension-centre spring).
 TENSION_RESIDUAL = 1e-6
+#: Mass [kg] and inertia [kg m^2] of the pitch housing (the mount with a
+#: pitch link): small against the blade's (pitch inertia about 0.1 kg m^2),
+#: enough for a regular mass matrix.
+HOUSING_MASS = 1e-3
+HOUSING_INERTIA = 1e-5
 
 #: The most flexible elements a model takes.
 MAX_ELEMENTS = 200
@@ -175,6 +186,7 @@ class BladeModel:
         self.post_step_hooks = []
         self.integrating = False        # inside a time integration
         self.mbs.SetPostStepUserFunction(self._post_step)
+        self.mount = self._add_mount()
         self.root_joint = self.root.attach(self)
         self.mbs.Assemble()
         self._add_rotating_frame()
@@ -301,7 +313,49 @@ class BladeModel:
             "torque": [beam_sensor(b, out.TorqueLocal) for b in self.beams],
             "distance": [self.mbs.AddSensor(SensorObject(
                 objectNumber=spring, outputVariableType=out.Distance,
-                **stored)) for spring, _, _ in self.tension_springs]}
+                **stored)) for spring, _, _ in self.tension_springs],
+            "pitch_link": []}
+
+    def _add_mount(self):
+        """The body the root is held by (its frame is the hub frame at
+        rest): the ground, or with a pitch-link stiffness k a pitch housing
+        on a revolute joint about the pitch axis at the pitch bearing and a
+        torsional spring k about it (zero at the commanded collective), the
+        control system's compliance in series with the blade's torsion."""
+        mbs = self.mbs
+        ground = mbs.AddObject(ObjectGround(referencePosition=[0, 0, 0]))
+        self.pitch_link = None
+        k = self.blade.pitch_link_stiffness
+        if k is None:
+            return ground
+        node = mbs.AddNode(NodeRigidBodyRxyz(referenceCoordinates=[0.0] * 6))
+        housing = mbs.AddObject(ObjectRigidBody(
+            nodeNumber=node, mass=HOUSING_MASS,
+            inertia=[HOUSING_INERTIA] * 3 + [0.0] * 3))
+        # z along the pitch (preconed blade) axis
+        axis_z = section_frame(self.blade.precone, 0.0) @ np.array(
+            [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+        bearing = self.blade.pitch_bearing * blade_axis(self.blade.precone)
+        markers = [mbs.AddMarker(MarkerBodyRigid(
+            bodyNumber=body, localHT=exu.HT(rotation=axis_z,
+                                            translation=bearing)))
+            for body in (ground, housing)]
+        mbs.AddObject(ObjectJointRevoluteZ(markerNumbers=markers))
+        self.pitch_link = mbs.AddObject(ObjectConnectorTorsionalSpringDamper(
+            markerNumbers=markers, stiffness=float(k), damping=0.0))
+        self.strain_sensors["pitch_link"] = [mbs.AddSensor(SensorObject(
+            objectNumber=self.pitch_link,
+            outputVariableType=exu.OutputVariableType.Rotation,
+            writeToFile=False, storeInternal=True))]
+        return housing
+
+    def pitch_link_angle(self):
+        """Rotation of the pitch housing against the pitch link [rad]
+        (nose up positive), 0 without a pitch link."""
+        if self.pitch_link is None:
+            return 0.0
+        return float(self.mbs.GetObjectOutput(
+            self.pitch_link, exu.OutputVariableType.Rotation))
 
     def _add_bodies(self):
         mesh = self.mesh

@@ -33,6 +33,8 @@ Each part is computed from the state, not from Exudyn internals:
 - ``U`` of each beam element from its section forces and moments at the
   element centre (Exudyn's element is integrated at one point):
   ``1/2 L (N^T C^-1 N + M^T D^-1 M)``, exact for the diagonal sections;
+  plus ``1/2 k (l - l0)^2`` of each tension-centre spring and ``1/2 k_p
+  theta_p^2`` of the pitch link (its rotation theta_p);
 - ``V`` of each body: ``-1/2 (m |Om x x|^2 + 2 (Om x x) . (Om x R chi) +
   W^T J W)``, ``W = R^T Omega``;
 - ``J``: the spring's potential ``int M dphi`` plus ``1/2 k_i (phi - z_i)^2``.
@@ -132,14 +134,19 @@ class EnergyBalance:
             for beam in self.model.beams])
         distance = np.array([mbs.GetObjectOutput(spring, out.Distance)
                              for spring, _, _ in self.model.tension_springs])
-        return float(self._strain_energies(loads[None], distance[None])[0])
+        pitch = np.array([self.model.pitch_link_angle()])
+        return float(self._strain_energies(loads[None], distance[None],
+                                           pitch)[0])
 
-    def _strain_energies(self, loads, distance):
-        """Strain energies [J] from section loads (n, beams, 6) and spring
-        lengths (n, springs)."""
+    def _strain_energies(self, loads, distance, pitch):
+        """Strain energies [J] from section loads (n, beams, 6), spring
+        lengths (n, springs) and pitch-link rotations (n,)."""
         beams = 0.5 * np.sum(loads**2 * self.compliance, axis=2) @ self.lengths
         for j, (_, k, length) in enumerate(self.model.tension_springs):
             beams = beams + 0.5 * k * (distance[:, j] - length)**2
+        k_pitch = self.model.blade.pitch_link_stiffness
+        if k_pitch is not None:
+            beams = beams + 0.5 * k_pitch * pitch**2
         return beams
 
     def _recorded_strain(self, times):
@@ -153,7 +160,9 @@ class EnergyBalance:
                           zip(data["force"], data["torque"])], axis=1)
         distance = np.array([d[:, 1] for d in data["distance"]]).T \
             .reshape(len(time), -1)
-        return _at(times, time, self._strain_energies(loads, distance),
+        pitch = (data["pitch_link"][0][:, 1] if data["pitch_link"]
+                 else np.zeros(len(time)))
+        return _at(times, time, self._strain_energies(loads, distance, pitch),
                    "strain")
 
     def _recorded_joint(self, times):

@@ -30,7 +30,7 @@ import numpy as np
 import exudyn as exu
 from exudyn.itemInterface import (MarkerBodyRigid, MarkerNodeRigid,
                                   ObjectConnectorTorsionalSpringDamper,
-                                  ObjectGround, ObjectJointGeneric,
+                                  ObjectJointGeneric,
                                   ObjectJointRevoluteZ)
 
 from userfunctions import JointTorque
@@ -156,9 +156,8 @@ class ClampedRoot(Root):
 
     def attach(self, model):
         mbs = model.mbs
-        ground = mbs.AddObject(ObjectGround(referencePosition=[0, 0, 0]))
         marker_ground = mbs.AddMarker(MarkerBodyRigid(
-            bodyNumber=ground, localHT=exu.HT(
+            bodyNumber=model.mount, localHT=exu.HT(
                 rotation=model.section_frame(0),
                 translation=model.reference_positions[0])))
         marker_node = mbs.AddMarker(MarkerNodeRigid(nodeNumber=model.nodes[0]))
@@ -200,10 +199,10 @@ class _PivotRoot(Root):
                      * model.rotor_speed**2 + model.tip_force[0])
 
     def _markers(self, model, rotation=0.0):
-        """Ground marker at the pivot (turned by ``rotation`` [rad] about
-        the joint axis) and the marker on the first body."""
+        """Marker at the pivot on the model's mount (turned by
+        ``rotation`` [rad] about the joint axis) and the marker on the first
+        body."""
         mbs = model.mbs
-        ground = mbs.AddObject(ObjectGround(referencePosition=[0, 0, 0]))
         frame = model.section_frame(0)
         # the pivot is pivot_offset ahead of the reference axis; the node is
         # on the elastic axis
@@ -212,7 +211,7 @@ class _PivotRoot(Root):
         c, s = np.cos(rotation), np.sin(rotation)
         held = frame @ np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
         marker_ground = mbs.AddMarker(MarkerBodyRigid(
-            bodyNumber=ground, localHT=exu.HT(
+            bodyNumber=model.mount, localHT=exu.HT(
                 rotation=held,
                 translation=model.reference_positions[0] + frame @ offset)))
         marker_node = mbs.AddMarker(MarkerBodyRigid(
