@@ -258,10 +258,8 @@ def plot_release(result, path=None):
             ax.fill_between(tj, 0, 1, where=result.sticking.all(axis=1),
                             color="orange", alpha=0.3, label="sticking",
                             transform=ax.get_xaxis_transform())
-        if result.soft_region is not None:
-            for sign in (-1, 1):
-                ax.axhline(sign * np.degrees(result.soft_region), ls="--",
-                           color="0.5")
+        for bound in result.soft_region or ():
+            ax.axhline(np.degrees(bound), ls="--", color="0.5")
         ax.legend(fontsize=8)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("joint angle [deg]")

@@ -119,6 +119,15 @@ def test_user_configuration_file(tmp_path):
      ' width_deg = 0.8 }\nfriction = { k = [1e5], slip_nm = [5.0] }\n',
      ["field 'width_deg'", "0.8", "[0, 0.6)"]),
     ('[attachment.default]\npivot_m = 0.4\nroot_end_m = 0.7\n'
+     'spring = { k_soft = 1e4, k_stiff = 2e6, transition_deg = 0.3,'
+     ' width_deg = 0.2, center_deg = 0.25 }\n'
+     'friction = { k = [1e5], slip_nm = [5.0] }\n',
+     ["field 'center_deg'", "0.25", "soft regime", "0.2"]),
+    ('[attachment.default]\npivot_m = 0.4\nroot_end_m = 0.7\n'
+     'spring = { k_soft = 1e4, k_stiff = 2e6, transition_deg = 0.3,'
+     ' centre_deg = 0.05 }\nfriction = { k = [1e5], slip_nm = [5.0] }\n',
+     ["unknown field 'centre_deg'", "center_deg"]),
+    ('[attachment.default]\npivot_m = 0.4\nroot_end_m = 0.7\n'
      'n_root_elements = 2.5\n'
      'spring = { k_soft = 1e4, k_stiff = 2e6, transition_deg = 0.3 }\n'
      'friction = { k = [1e5], slip_nm = [5.0] }\n',

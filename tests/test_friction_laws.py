@@ -167,10 +167,47 @@ def test_nonlinear_spring_is_c1_and_odd():
     assert spring.stiffness(0.0) == 2e3 and spring.stiffness(0.01) == 5e4
 
 
+def test_centred_spring_closed_forms():
+    # a soft region centred at phi_c: the centred law shifted by phi_c and
+    # offset so that M(0) = 0; k_soft at the centre, the blend's middle at
+    # phi_c -+ phi_t, torque differences as those of the odd law, the energy
+    # the integral of the torque from 0, the regimes and bounds about phi_c
+    k_soft, k_stiff, phi_t, width, c = 2e3, 5e4, 0.004, 0.002, 0.0015
+    spring = NonlinearSpring(k_soft, k_stiff, phi_t, width, c)
+    odd = NonlinearSpring(k_soft, k_stiff, phi_t, width)
+    assert spring.torque(0.0) == 0.0 and spring.energy(0.0) == 0.0
+    assert spring.stiffness(c) == k_soft
+    for bound in (c - phi_t, c + phi_t):
+        assert spring.stiffness(bound) == pytest.approx((k_soft + k_stiff) / 2)
+    phi = np.linspace(-0.02, 0.02, 4001)
+    assert spring.torque(phi) == pytest.approx(
+        odd.torque(phi - c) + odd.torque(c), rel=1e-12, abs=1e-12)
+    assert [spring.torque_of(float(a)) for a in phi[::50]] == pytest.approx(
+        spring.torque(phi[::50]), rel=1e-12, abs=1e-12)
+    # energy: trapezoidal integral of the torque from 0 (h = 1e-5: its error
+    # in the ramp, h^2 (k_stiff - k_soft) / (12 width) per radian, is 1e-6
+    # relative)
+    positive = phi[phi >= 0]
+    integral = np.concatenate([[0.0], np.cumsum(0.5 * np.diff(positive) * (
+        spring.torque(positive[1:]) + spring.torque(positive[:-1])))])
+    assert spring.energy(positive) == pytest.approx(integral, rel=1e-5,
+                                                    abs=1e-12)
+    assert spring.soft_region == pytest.approx((c - phi_t, c + phi_t))
+    assert spring.regime(c + phi_t - width) == "soft"
+    assert spring.regime(-(phi_t - c) - width) == "stiff"
+    assert spring.regime(phi_t) == "soft" and odd.regime(phi_t) == "transition"
+    # centre 0 is the odd spring, to the bit
+    same = NonlinearSpring(k_soft, k_stiff, phi_t, width, 0.0)
+    assert np.array_equal(same.torque(phi), odd.torque(phi))
+    assert np.array_equal(same.energy(phi), odd.energy(phi))
+
+
 @pytest.mark.parametrize("make, words", [
     (lambda: NonlinearSpring(-1.0, 5e4, 0.004), ["k_soft", "-1.0"]),
     (lambda: NonlinearSpring(2e3, 5e4, 0.0), ["transition", "positive"]),
     (lambda: NonlinearSpring(2e3, 5e4, 0.004, 0.01), ["width"]),
+    (lambda: NonlinearSpring(2e3, 5e4, 0.004, 0.002, 0.0035),
+     ["center", "soft regime"]),
     (lambda: Iwan([1e3, -5.0], [1.0, 1.0]), ["k[1]", "-5.0"]),
     (lambda: Iwan([1e3], [-1.0]), ["slip[0]", "-1.0", "negative"]),
     (lambda: Iwan([], []), ["N = 0"]),

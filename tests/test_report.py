@@ -71,7 +71,8 @@ def extras():
         "fig18_large": {"sticking_share": 0.02, "slope_window": -0.045,
                         "soft_share": 0.2, "beyond_soft_low": True,
                         "beyond_soft_high": True, "angle_min_deg": -0.8,
-                        "angle_max_deg": 0.8, "soft_deg": 0.6}}
+                        "angle_max_deg": 0.8, "soft_low_deg": -0.6,
+                        "soft_high_deg": 0.6}}
     return Extras(table1=table1, trajectories=trajectories)
 
 

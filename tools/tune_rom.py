@@ -85,7 +85,8 @@ def candidate_config(name, cand, configs=None):
     base = configs[name]
     spring = NonlinearSpring(cand["k_soft"], cand["k_stiff"],
                              math.radians(cand["transition_deg"]),
-                             math.radians(cand["width_deg"]))
+                             math.radians(cand["width_deg"]),
+                             math.radians(cand.get("center_deg", 0.0)))
     rom = dataclasses.replace(
         base.rom, spring=spring, pivot_offset=cand["pivot_offset_m"],
         friction=Iwan(cand["k"], cand["slip_nm"]), friction_coefficients=None,
@@ -107,21 +108,33 @@ def sweep_angles(blade, cand, collectives=(8.0, 20.0)):
                      .joint_angle_deg for c in collectives])
 
 
-def fit_table1(blade, cand, start=(2.8e4, 0.0126)):
+def fit_table1(blade, cand, start=(2.8e4, 0.0126, 0.0), center=False):
     """``cand`` with k_soft and pivot_offset_m solved from Table 1 at 8 and
-    20 deg; adds ``table1_deg`` (8, 14, 20)."""
-    target = np.array([TABLE_1[8.0], TABLE_1[20.0]])
+    20 deg, and with ``center`` the soft region's centre too, from all
+    three angles (a symmetric spring cannot give the 14 deg angle: it lies
+    off the straight line through the other two by more than the soft
+    regime's linear law allows); adds ``table1_deg`` (8, 14, 20)."""
+    collectives = (8.0, 14.0, 20.0) if center else (8.0, 20.0)
+    target = np.array([TABLE_1[c] for c in collectives])
+
+    def trial(x):
+        out = dict(cand, k_soft=float(math.exp(x[0])),
+                   pivot_offset_m=float(x[1] * 1e-3))
+        if center:
+            out["center_deg"] = float(x[2])
+        return out
 
     def residual(x):
-        trial = dict(cand, k_soft=math.exp(x[0]), pivot_offset_m=x[1] * 1e-3)
-        return sweep_angles(blade, trial) - target
+        return sweep_angles(blade, trial(x), collectives) - target
 
-    fit = least_squares(residual, [math.log(start[0]), start[1] * 1e3],
-                        diff_step=1e-3, xtol=1e-6,
-                        bounds=([math.log(2e3), -40.0],
-                                [math.log(5e5), 60.0]))
-    out = dict(cand, k_soft=float(math.exp(fit.x[0])),
-               pivot_offset_m=float(fit.x[1] * 1e-3))
+    x0 = [math.log(start[0]), start[1] * 1e3] + ([start[2]] if center else [])
+    # the centre inside the soft regime (NonlinearSpring's rule)
+    reach = 0.95 * (cand["transition_deg"] - 0.5 * cand["width_deg"])
+    lower = [math.log(2e3), -40.0] + ([-reach] if center else [])
+    upper = [math.log(5e5), 60.0] + ([reach] if center else [])
+    fit = least_squares(residual, x0, diff_step=1e-3, xtol=1e-6,
+                        bounds=(lower, upper))
+    out = trial(fit.x)
     out["table1_deg"] = sweep_angles(blade, out, (8.0, 14.0, 20.0)).tolist()
     return out
 

@@ -151,7 +151,7 @@ class ReleaseResult:
     step: float
     wall_time: float
     trim: dict = field(default_factory=dict)
-    soft_region: float | None = None  # the spring's soft bound [rad]
+    soft_region: tuple | None = None  # the spring's soft bounds [rad]
     energy: dict = field(default_factory=dict, repr=False)
     energy_balance: dict = field(default_factory=dict)
     window: float = math.inf         # end of the identification window [s]

@@ -153,10 +153,17 @@ def _check(ok, where, key, value, rule):
 def _spring(s, where):
     """The spring table, checked with the file's names and units."""
     where += ".spring"
+    unknown = sorted(set(s) - {"k_soft", "k_stiff", "transition_deg",
+                               "width_deg", "center_deg"})
+    if unknown:
+        raise BladeDataError(f"{where}: unknown field '{unknown[0]}' (known: "
+                             f"k_soft, k_stiff, transition_deg, width_deg, "
+                             f"center_deg)")
     k_soft, k_stiff = _number(s, "k_soft", where), _number(s, "k_stiff",
                                                            where)
     transition = _number(s, "transition_deg", where)
     width = _number(s, "width_deg", where, 0.0)
+    center = _number(s, "center_deg", where, 0.0)
     _check(k_soft > 0, where, "k_soft", k_soft, "must be positive [N m/rad]")
     _check(k_stiff > 0, where, "k_stiff", k_stiff,
            "must be positive [N m/rad]")
@@ -165,8 +172,12 @@ def _spring(s, where):
     _check(0 <= width < 2 * transition, where, "width_deg", width,
            f"must lie in [0, 2 transition_deg) = [0, {2 * transition:g}) "
            f"[deg]")
+    _check(abs(center) < transition - 0.5 * width, where, "center_deg",
+           center, f"must lie inside the soft regime, |center_deg| < "
+           f"transition_deg - width_deg / 2 = {transition - 0.5 * width:g} "
+           f"[deg]")
     return NonlinearSpring(k_soft, k_stiff, math.radians(transition),
-                           math.radians(width))
+                           math.radians(width), math.radians(center))
 
 
 def _friction(f, where):
@@ -324,7 +335,8 @@ def write_configurations(path, spring, iwan, friction_coefficients=None,
         f"spring = {{ k_soft = {spring.k_soft:.6g}, k_stiff = "
         f"{spring.k_stiff:.6g}, transition_deg = "
         f"{math.degrees(spring.transition):.6g}, width_deg = "
-        f"{math.degrees(spring.width):.6g} }}",
+        f"{math.degrees(spring.width):.6g}, center_deg = "
+        f"{math.degrees(spring.center):.6g} }}",
         f"friction = {{ {friction} }}", ""])
     header = "".join(f"# {line}\n" for line in note.splitlines())
     Path(path).write_text(header + "#\n" + text[:start] + table

@@ -117,8 +117,9 @@ class Root:
         return np.zeros(len(angle))
 
     def soft_region(self):
-        """The bound of the spring's soft region [rad] (its transition
-        angle), None without a nonlinear spring."""
+        """The bounds (lower, upper) of the spring's soft region [rad]
+        (its centre -+ transition angle), None without a nonlinear
+        spring."""
         return None
 
     def spring_regime(self, angle):

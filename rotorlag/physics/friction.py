@@ -3,15 +3,18 @@ the Iwan friction model (pure numpy).
 
 Nonlinear spring (paper Fig. 10, 12)
 ------------------------------------
-A joint torque ``M(phi)`` that is soft (``k_soft``) about zero joint angle
-and stiff (``k_stiff``) beyond the transition angle ``phi_t`` on either
-side. The stiffness ``dM/dphi`` blends linearly from ``k_soft`` to
-``k_stiff`` over ``phi_t -+ width/2``, so M is C1 (continuous stiffness)
-and odd:
+A joint torque ``M(phi)`` that is soft (``k_soft``) about the centre of
+its soft region ``phi_c`` and stiff (``k_stiff``) beyond the transition
+angle ``phi_t`` from it on either side. The stiffness ``dM/dphi`` blends
+linearly from ``k_soft`` to ``k_stiff`` over ``phi_t -+ width/2``, so M is
+C1 (continuous stiffness):
 
-    k(phi) = k_soft + (k_stiff - k_soft) * ramp((|phi| - phi_t)/width + 1/2)
+    k(phi) = k_soft + (k_stiff - k_soft) * ramp((|u| - phi_t)/width + 1/2)
 
-with ``ramp`` clipped to [0, 1]; M is its integral from 0.
+with ``u = phi - phi_c`` and ``ramp`` clipped to [0, 1]; M is its integral
+from 0 (``M(0) = 0``). With ``phi_c = 0`` (the default) M is odd; a centre
+off zero is a loop whose gap is not centred on the blade's unloaded
+position (the soft region ``[phi_c - phi_t, phi_c + phi_t]``).
 
 Iwan model (Iwan 1966; Segalman 2005)
 -------------------------------------
@@ -51,6 +54,7 @@ class NonlinearSpring:
     k_stiff: float
     transition: float
     width: float = 0.0
+    center: float = 0.0
 
     def __post_init__(self):
         for name in ("k_soft", "k_stiff"):
@@ -66,10 +70,15 @@ class NonlinearSpring:
             raise FrictionParameterError(
                 f"spring field 'width' = {self.width} must lie in "
                 f"[0, 2 transition) = [0, {2 * self.transition}) [rad]")
+        if not abs(self.center) < self.transition - 0.5 * self.width:
+            raise FrictionParameterError(
+                f"spring field 'center' = {self.center} must lie inside the "
+                f"soft regime, |center| < transition - width / 2 = "
+                f"{self.transition - 0.5 * self.width} [rad]")
 
     def stiffness(self, angle):
         """Tangent stiffness dM/dphi [N m/rad]."""
-        a = np.abs(np.asarray(angle, dtype=float))
+        a = np.abs(np.asarray(angle, dtype=float) - self.center)
         if self.width == 0:
             ramp = (a > self.transition).astype(float)
         else:
@@ -77,8 +86,13 @@ class NonlinearSpring:
         return self.k_soft + (self.k_stiff - self.k_soft) * ramp
 
     def torque(self, angle):
-        """Restoring torque M(phi) [N m] (odd, same sign as phi)."""
-        phi = np.asarray(angle, dtype=float)
+        """Restoring torque M(phi) [N m] (zero at phi = 0; odd for a
+        centred soft region)."""
+        u = np.asarray(angle, dtype=float) - self.center
+        return self._centred(u) + self._centred_of(self.center)
+
+    def _centred(self, phi):
+        """The odd law about the centre, at ``phi`` from it [N m]."""
         a = np.abs(phi)
         dk = self.k_stiff - self.k_soft
         lo = self.transition - 0.5 * self.width
@@ -95,6 +109,10 @@ class NonlinearSpring:
         """:meth:`torque` of one angle as a Python float (the joint's user
         function calls it every Newton iteration; numpy's overhead on
         scalars was most of its cost)."""
+        return (self._centred_of(phi - self.center)
+                + self._centred_of(self.center))
+
+    def _centred_of(self, phi):
         a = abs(phi)
         dk = self.k_stiff - self.k_soft
         if self.width == 0:
@@ -107,8 +125,15 @@ class NonlinearSpring:
         return math.copysign(self.k_soft * a + extra, phi)
 
     def energy(self, angle):
-        """Potential ``int_0^phi M dphi`` [J] (even in phi)."""
-        a = np.abs(np.asarray(angle, dtype=float))
+        """Potential ``int_0^phi M dphi`` [J] (even in phi for a centred
+        soft region)."""
+        phi = np.asarray(angle, dtype=float)
+        c = self.center
+        return (self._centred_energy(phi - c) - self._centred_energy(-c)
+                + self._centred_of(c) * phi)
+
+    def _centred_energy(self, u):
+        a = np.abs(u)
         dk = self.k_stiff - self.k_soft
         w = self.width
         beyond = np.maximum(a - self.transition - 0.5 * w, 0.0)
@@ -124,14 +149,14 @@ class NonlinearSpring:
 
     @property
     def soft_region(self):
-        """The bound of the soft region [rad]: the transition angle (the
-        middle of the stiffness blend; the dashed lines of the paper's
-        Figs. 17-18)."""
-        return self.transition
+        """The bounds of the soft region (lower, upper) [rad]: the centre
+        -+ the transition angle (the middle of the stiffness blend; the
+        dashed lines of the paper's Figs. 17-18)."""
+        return (self.center - self.transition, self.center + self.transition)
 
     def regime(self, angle):
         """'soft', 'transition' or 'stiff' at ``angle`` [rad]."""
-        a = abs(angle)
+        a = abs(angle - self.center)
         if a <= self.transition - self.width / 2:
             return "soft"
         if a >= self.transition + self.width / 2:
@@ -321,7 +346,8 @@ class Attachment:
                 "a free joint needs a spring or friction")
 
     def spring_soft_region(self):
-        """The spring's soft-region bound [rad] (None: linear or none)."""
+        """The spring's soft-region bounds (lower, upper) [rad] (None:
+        linear or none)."""
         return None if self.spring is None else self.spring.soft_region
 
     def spring_regime(self, angle):

@@ -157,11 +157,9 @@ def plot_trajectories(results, path=None):
         ax.fill_between(r.joint_times, 0, 1, where=r.sticking.all(axis=1),
                         color="orange", alpha=0.3, label="sticking",
                         transform=ax.get_xaxis_transform())
-        soft = r.soft_region
-        if soft is not None:
-            for sign in (-1, 1):
-                ax.axhline(sign * math.degrees(soft), ls="--", color="0.5",
-                           label="soft region" if sign > 0 else None)
+        for k_bound, bound in enumerate(r.soft_region or ()):
+            ax.axhline(math.degrees(bound), ls="--", color="0.5",
+                       label="soft region" if k_bound else None)
         ax.axvline(r.window, color="k", lw=0.6, ls=":",
                    label="identification window")
         ax.set_xlabel("time [s]")

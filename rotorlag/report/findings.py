@@ -301,8 +301,9 @@ def fig18_soft_crossing(curves, extras):
     return (_state(both and brief, t["beyond_soft_low"]
                    or t["beyond_soft_high"]),
             f"joint {t['angle_min_deg']:+.3f} to {t['angle_max_deg']:+.3f} "
-            f"deg against the soft region +-{t['soft_deg']:.3f} deg about "
-            f"zero; in it {100 * t['soft_share']:.0f} % of the window")
+            f"deg against the soft region {t['soft_low_deg']:+.3f} to "
+            f"{t['soft_high_deg']:+.3f} deg; in it "
+            f"{100 * t['soft_share']:.0f} % of the window")
 
 
 @finding("Sticking occurs only locally or for confined operating "

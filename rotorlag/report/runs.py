@@ -85,7 +85,8 @@ def trajectory_metrics(result):
     sticking share and flap/lead slope of the tip over the window, when
     the sliders stuck for good (in periods) and the slopes before and
     after, and the joint's excursions against the soft region of its
-    spring (``soft_deg``: the transition angle, the dashed lines)."""
+    spring (``soft_low_deg``, ``soft_high_deg``: its centre -+ the
+    transition angle, the dashed lines)."""
     t, tip = result.time, result.tip
     window = t <= result.window
     stuck = result.sticking.all(axis=1)
@@ -96,7 +97,7 @@ def trajectory_metrics(result):
     stuck_for_good = result.decay is not None and (
         result.decay["stop"] == "stuck" or t[-1] - onset >= result.period)
     after = t > onset
-    soft = math.inf if result.soft_region is None else result.soft_region
+    low, high = result.soft_region or (-math.inf, math.inf)
     angle = result.joint_angle[in_window]
     return {
         "sticking_share": float(stuck[in_window].mean()),
@@ -106,10 +107,11 @@ def trajectory_metrics(result):
         "slope_sliding": _slope(tip[~after, 1], tip[~after, 2]),
         "slope_stuck": (_slope(tip[after, 1], tip[after, 2])
                         if stuck_for_good else None),
-        "soft_deg": math.degrees(soft),
-        "soft_share": float(np.mean(np.abs(angle) < soft)),
-        "beyond_soft_low": bool(angle.min() < -soft),
-        "beyond_soft_high": bool(angle.max() > soft),
+        "soft_low_deg": math.degrees(low),
+        "soft_high_deg": math.degrees(high),
+        "soft_share": float(np.mean((angle > low) & (angle < high))),
+        "beyond_soft_low": bool(angle.min() < low),
+        "beyond_soft_high": bool(angle.max() > high),
         "angle_min_deg": math.degrees(float(angle.min())),
         "angle_max_deg": math.degrees(float(angle.max())),
     }
