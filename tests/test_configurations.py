@@ -174,6 +174,32 @@ def test_trimmed_sweep_angle_against_table_1():
     assert sweep[14] > 0 > sweep[16]
 
 
+def test_the_wide_set_has_table_1_and_lower_frequencies_at_large_amplitude():
+    # the shipped set "wide" (docs/attachment.md, the second search): a soft
+    # region 0.30 +- 1.0 deg; its three sweep angles are within 0.03 deg of
+    # Table 1 (measured -0.012, +0.020, -0.028), where the default misses
+    # 14 deg by 0.058; and Mod oscillates lower at 1000 N than at 150 N at
+    # 14 deg (measured -1.0 %, the paper's finding), where the default's
+    # joint reaches its stiff regime (+3.6 %)
+    from rotorlag.analysis.release import release_test
+    from rotorlag.analysis.trim import hover_trim
+    blade = default_blade()
+    wide = load_configurations("wide")
+    spring = wide["Mod"].attachment().spring
+    assert np.degrees(spring.soft_region) == pytest.approx([-0.7, 1.3])
+    for deg, paper in ((8, 0.5089), (14, 0.0456), (20, -0.5152)):
+        angle = hover_trim(blade, math.radians(deg),
+                           wide["ModNoFrict"]).joint_angle_deg
+        assert angle == pytest.approx(paper, abs=0.03)
+    ratio = {}
+    for name, configs in (("wide", wide), ("default", load_configurations())):
+        f = [release_test(blade, configs["Mod"], math.radians(14), force,
+                          steps_per_period=100).to_dict()["fit"]
+             ["frequency_hz"] for force in (150.0, 1000.0)]
+        ratio[name] = f[1] / f[0]
+    assert ratio["wide"] < 0.995 and ratio["default"] > 1.02
+
+
 def test_joint_locked_at_the_trim_angle_keeps_the_trim_state():
     # paper Fig. 16 b: the joint locked after the frictionless trim. Locked
     # at ModNoFrict's trim angle, the locked model's trim is the same state

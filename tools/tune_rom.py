@@ -30,10 +30,15 @@ skips the candidates already there)::
     PYTHONPATH=. python tools/tune_rom.py table1 --transition 0.6 --width 0.22
     PYTHONPATH=. python tools/tune_rom.py search --out tune --workers 2
     PYTHONPATH=. python tools/tune_rom.py show --out tune
+    PYTHONPATH=. python tools/tune_rom.py table1 --transition 0.7 --width 0.3 --center
+    PYTHONPATH=. python tools/tune_rom.py studies 0.75,0.4,1.5e6 1.0,0.4,1.5e6,0.3
 
 The search is coarse to fine: a grid of slider sets on the spring of
 today's default, then spring shapes around the best slider sets, then a
-Nelder-Mead refinement of the best candidate in log parameters.
+Nelder-Mead refinement of the best candidate in log parameters. The second
+search (``studies``) judges spring shapes with the soft region's centre
+fitted to all three Table 1 angles by the verdicts of full studies instead
+of the objective.
 docs/attachment.md records the search and the trade-off.
 """
 from __future__ import annotations
@@ -481,12 +486,80 @@ def attachment_toml(cand, lever=0.04):
         f"spring = {{ k_soft = {cand['k_soft']:.4g}, k_stiff = "
         f"{cand['k_stiff']:.4g}, transition_deg = "
         f"{cand['transition_deg']:.4f}, width_deg = "
-        f"{cand['width_deg']:.4f} }}",
+        f"{cand['width_deg']:.4f}, center_deg = "
+        f"{cand.get('center_deg', 0.0):.4f} }}",
         f"friction = {{ k = [{', '.join(f'{k:.4g}' for k in cand['k'])}], "
         f"mu = [{', '.join(f'{m:.5g}' for m in mu)}], lever_m = "
         f"{lever:g} }}",
         f"# slip torques {', '.join(f'{t:.4g}' for t in cand['slip_nm'])} "
         f"N m at N = {axial:.6g} N (44.4 rad/s)"])
+
+
+# -- judged by full studies (the second search) ---------------------------------
+
+def configurations_file(cand, path):
+    """The shipped configurations file with the candidate's attachment
+    table, written to ``path``."""
+    from rotorlag.inputs.configurations import default_configurations_path
+    text = default_configurations_path().read_text()
+    start = text.index("[attachment.default]")
+    end = text.index("[config.", start)
+    Path(path).write_text(text[:start] + attachment_toml(cand) + "\n\n"
+                          + text[end:])
+
+
+def studies(springs, out, steps=STEPS_PER_PERIOD):
+    """The second search: for each spring (transition, width [deg],
+    k_stiff [N m/rad], optional fixed centre [deg]) with the default's
+    sliders, Table 1 solved (with the centre, unless fixed), then a full
+    default study at ``steps`` a period whose verdicts of the 31 findings
+    are the judgement. One line per candidate in ``OUT/studies.jsonl``
+    (resumable); about 65 s a candidate on 2 cores."""
+    import re
+    import subprocess
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    log = out / "studies.jsonl"
+    done = ({json.loads(line)["name"] for line in log.read_text().splitlines()}
+            if log.exists() else set())
+    mod = load_configurations()["Mod"]
+    model = build_model(default_blade(), mod)
+    sliders = {"k": [float(k) for k in mod.rom.friction.k],
+               "slip_nm": [float(t) for t in model.root.attachment
+                           .slip_torques(model.root.axial_force(model))]}
+    for spring in springs:
+        transition, width, k_stiff = spring[:3]
+        fixed = spring[3] if len(spring) > 3 else None
+        name = f"t{transition:g}_w{width:g}_k{k_stiff:g}" + (
+            "" if fixed is None else f"_c{fixed:g}")
+        if name in done:
+            continue
+        cand = dict(sliders, k_stiff=k_stiff, transition_deg=transition,
+                    width_deg=width)
+        if fixed is None:
+            cand = fit_table1(default_blade(), cand,
+                              start=(3.0e4, 0.0090, 0.09), center=True)
+        else:
+            cand = fit_table1(default_blade(), dict(cand, center_deg=fixed),
+                              start=(3.4e4, 0.0091))
+        configurations_file(cand, out / f"{name}.toml")
+        subprocess.run(["rotorlag", "study", "--configs",
+                        str(out / f"{name}.toml"), "--out", str(out / name),
+                        "--steps-per-period", str(steps)],
+                       capture_output=True, check=False)
+        report = out / name / "comparison.md"
+        text = report.read_text() if report.exists() else ""
+        verdicts = [line.split("**")[1] for line in text.splitlines()
+                    if line.startswith("## ") and "**" in line]
+        counts = re.search(r"(\d+) not reproduced, (\d+) partly, (\d+) "
+                           r"reproduced", text)
+        record = {"name": name, "candidate": cand, "verdicts": verdicts,
+                  "not_partly_reproduced": ([int(c) for c in counts.groups()]
+                                            if counts else None)}
+        with log.open("a") as f:
+            f.write(json.dumps(record) + "\n")
+        print(name, record["not_partly_reproduced"],
+              np.round(cand["table1_deg"], 4), flush=True)
 
 
 def main(argv=None):
@@ -499,6 +572,14 @@ def main(argv=None):
     s = sub.add_parser("search", help="coarse-to-fine search")
     s.add_argument("--out", default="tune")
     s.add_argument("--workers", type=int, default=2)
+    t.add_argument("--center", action="store_true",
+                   help="fit the soft region's centre too (all three angles)")
+    v = sub.add_parser("studies", help="springs judged by full studies")
+    v.add_argument("springs", nargs="+", metavar="T,W,KSTIFF[,CENTRE]",
+                   help="transition and width [deg], k_stiff [N m/rad], a "
+                        "fixed centre [deg] (default: fitted)")
+    v.add_argument("--out", default="tune-studies")
+    v.add_argument("--steps", type=int, default=STEPS_PER_PERIOD)
     w = sub.add_parser("show", help="the best candidates of a search")
     w.add_argument("--out", default="tune")
     w.add_argument("--top", type=int, default=10)
@@ -509,13 +590,18 @@ def main(argv=None):
         c = fit_table1(default_blade(), {
             "k_stiff": args.k_stiff, "transition_deg": args.transition,
             "width_deg": args.width, "k_soft": 2.8e4,
-            "pivot_offset_m": 0.0126, "k": [1e5], "slip_nm": [0.0]})
+            "pivot_offset_m": 0.0126, "k": [1e5], "slip_nm": [0.0]},
+            start=(2.8e4, 0.0126, 0.09), center=args.center)
         print(f"k_soft {c['k_soft']:.5g} N m/rad, pivot offset "
-              f"{1e3 * c['pivot_offset_m']:.3f} mm; sweep angles "
+              f"{1e3 * c['pivot_offset_m']:.3f} mm, centre "
+              f"{c.get('center_deg', 0.0):+.4f} deg; sweep angles "
               f"{np.round(c['table1_deg'], 4)} deg at 8, 14, 20 deg (Table "
               f"1: {list(TABLE_1.values())})")
     elif args.command == "search":
         search(args.out, args.workers)
+    elif args.command == "studies":
+        studies([[float(x) for x in text.split(",")] for text in args.springs],
+                args.out, args.steps)
     else:
         rows = show(args.out, args.top)
         if args.toml and rows:
