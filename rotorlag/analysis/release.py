@@ -487,18 +487,8 @@ def release_test(blade, config, collective, force, periods=3.0,
     -------
     ReleaseResult
     """
-    check_periods(periods)
-    check_collective_deg(math.degrees(collective))
-    check_force(force)
-    check_decay_periods(decay_periods, periods)
-    if not 0 < decay_amplitude < 1:
-        raise InputError.of("decay_amplitude", decay_amplitude,
-                            "expected a fraction of the first swing in "
-                            "(0, 1)")
-    if step is not None and not (math.isfinite(step) and step > 0):
-        raise InputError.of("step", step, "expected a positive time step "
-                            "[s]")
-    check_steps(steps_per_period)
+    _check_release(collective, force, periods, step, steps_per_period,
+                   decay_periods, decay_amplitude)
     start = time.perf_counter()
     if trimmed is None:
         trimmed = trim_reference(blade, config, collective, n_elements,
@@ -511,19 +501,92 @@ def release_test(blade, config, collective, force, periods=3.0,
     model = trimmed.model()
     linearized = trimmed.linearized
     locked_period = 1.0 / linearized["frequency_hz"]
+    step = _time_step(step, locked_period, steps_per_period)
+    trim_tip = model.tip_displacement()
+    trim_state_q = np.array(model.mbs.systemData.GetODE2Coordinates())
+    shape_trim = _deformed(model) if record_shape else None
+    root = model.root
+    work_trim = root.friction_work().sum()
+    energy = _deflect(model, blade, force, load_steps, trim_tip)
+    work0 = root.friction_work()
+    loading_friction = float(np.sum(work0) - work_trim)
+    model.set_tip_force([0.0, 0.0, 0.0])
+    motion = FreeMotion(model, trim_tip, trim_state_q, periods,
+                        decay_periods, decay_amplitude, record_shape)
+    if solution_file is not None:
+        out = model.settings.solution.file
+        out.write, out.name, out.writePeriod = True, str(solution_file), 0.0
+    history_start = root.history_length()
+    # the bound of the record: the motion's own period is at most
+    # MAX_PERIOD_RATIO linearized ones (the joint free and soft)
+    end = MAX_PERIOD_RATIO * locked_period * (
+        WINDOW_MARGIN * periods if decay_periods is None else decay_periods)
+    simulate(model, end, step, spectral_radius, tolerance, record=motion)
+    motion.finish()
+    data = np.array(motion.rows)
+    t, tip = data[:, 0], data[:, 1:]
+    angle = sticking = slider_work = joint_times = None
+    if root.free_joint:
+        rec = root.records(history_start)
+        joint_times, angle = rec["time"], rec["angle"]
+        sticking = rec["sticking"] if root.has_friction else None
+        slider_work = rec["work"] - work0
+    # about the equilibrium the fit finds: with friction the motion settles
+    # about another state than the trim (the sliders hold it)
+    inside = t <= motion.window + 0.5 * step
+    identified = identify(t[inside], tip[inside, 1], from_rest=True)
+    arrays = motion.balance.arrays()
+    return ReleaseResult(
+        config=config.name, collective=collective, force=float(force),
+        time=t, tip=tip, joint_angle=angle, sticking=sticking,
+        identified=identified, linearized=linearized,
+        potential_energy=energy, stored_energy=energy - loading_friction,
+        period=motion.swings.period(), step=step,
+        wall_time=time.perf_counter() - start, trim=dict(trimmed.trim),
+        soft_region=root.soft_region(), energy=arrays,
+        energy_balance=motion.balance.summary(energy, arrays),
+        window=float(t[inside][-1]), slider_work=slider_work,
+        joint_times=joint_times, decay=motion.decay(t[-1]),
+        shape=None if motion.shapes is None else np.array(motion.shapes),
+        shape_trim=shape_trim,
+        model=model if solution_file is not None else None)
+
+
+def _check_release(collective, force, periods, step, steps_per_period,
+                   decay_periods, decay_amplitude):
+    """The rules of :func:`release_test`'s inputs (InputError)."""
+    check_periods(periods)
+    check_collective_deg(math.degrees(collective))
+    check_force(force)
+    check_decay_periods(decay_periods, periods)
+    if not 0 < decay_amplitude < 1:
+        raise InputError.of("decay_amplitude", decay_amplitude,
+                            "expected a fraction of the first swing in "
+                            "(0, 1)")
+    if step is not None and not (math.isfinite(step) and step > 0):
+        raise InputError.of("step", step, "expected a positive time step "
+                            "[s]")
+    check_steps(steps_per_period)
+
+
+def _time_step(step, locked_period, steps_per_period):
+    """The time step [s]: ``step``, at most the locked lag period over
+    :data:`MIN_STEPS_PER_PERIOD`, default the period over
+    ``steps_per_period``."""
     if step is None:
-        step = locked_period / steps_per_period
-    elif step > locked_period / MIN_STEPS_PER_PERIOD:
+        return locked_period / steps_per_period
+    if step > locked_period / MIN_STEPS_PER_PERIOD:
         raise InputError.of("step", step, f"at most "
                             f"{locked_period / MIN_STEPS_PER_PERIOD:.3g} s "
                             f"({MIN_STEPS_PER_PERIOD} steps a period of the "
                             f"lag mode, {locked_period:.3g} s)")
-    trim_tip = model.tip_displacement()
-    trim_state_q = np.array(model.mbs.systemData.GetODE2Coordinates())
-    shapes = [] if record_shape else None
-    shape_trim = _deformed(model) if record_shape else None
-    root = model.root
-    work_trim = root.friction_work().sum()
+    return step
+
+
+def _deflect(model, blade, force, load_steps, trim_tip):
+    """Load the tip force from zero in ``load_steps`` static steps (the
+    sliders follow the path); the work of the force along it [J] (the
+    paper's estimate of the energy put in)."""
     try:
         path = run_load_path(model, np.linspace(0.0, force, load_steps + 1))
     except RuntimeError as err:
@@ -539,97 +602,87 @@ def release_test(blade, config, collective, force, periods=3.0,
             f"outside the range of a release test (the airloads and the "
             f"linearized reference assume small motion about the trim)",
             "force")
-    energy = float(np.trapezoid(path.force, path.displacement))
-    work0 = root.friction_work()
-    loading_friction = float(np.sum(work0) - work_trim)
-    model.set_tip_force([0.0, 0.0, 0.0])
-    rows = [(0.0, *(model.tip_displacement() - trim_tip))]
-    if shapes is not None:
-        shapes.append(_deformed(model))
-    balance = EnergyBalance(model, steady_state=trim_state_q)
-    balance.record(model, 0.0)
-    swings = SwingCounter(rows[0][2])
-    window_swings = math.ceil(2 * periods - 1e-9)
-    stop = {"window": None, "reason": None, "slipped": 0.0}
+    return float(np.trapezoid(path.force, path.displacement))
 
-    def record(model, t):
-        if not t > rows[-1][0]:
+
+class FreeMotion:
+    """The record of a release's free motion and its stop criterion, called
+    by the time integration after every step (``record(model, t)``): the
+    tip from its trim position, the deformed blade (``record_shape``), the
+    energy balance and the swing counter; it stops the integration once the
+    window of ``periods`` periods of the motion is recorded, or with
+    ``decay_periods`` when the motion has decayed (a half swing below
+    ``decay_amplitude`` of the first), the sliders have all stuck for
+    :data:`STUCK_PERIODS` periods, or at the cap of ``decay_periods``."""
+
+    def __init__(self, model, trim_tip, trim_state, periods, decay_periods,
+                 decay_amplitude, record_shape):
+        self.trim_tip = trim_tip
+        self.periods = periods
+        self.decay_periods = decay_periods
+        self.decay_amplitude = decay_amplitude
+        self.rows = [(0.0, *(model.tip_displacement() - trim_tip))]
+        self.shapes = [_deformed(model)] if record_shape else None
+        self.balance = EnergyBalance(model, steady_state=trim_state)
+        self.balance.record(model, 0.0)
+        self.swings = SwingCounter(self.rows[0][2])
+        self.window_swings = math.ceil(2 * periods - 1e-9)
+        #: end of the identification window [s], once known
+        self.window = None
+        #: why the record until decay ended
+        self.reason = None
+        self.slipped = 0.0
+
+    def __call__(self, model, t):
+        if not t > self.rows[-1][0]:
             return True
-        rows.append((t, *(model.tip_displacement() - trim_tip)))
-        if shapes is not None:
-            shapes.append(_deformed(model))
-        balance.record(model, t)
-        swings.add(t, rows[-1][2])
+        root = model.root
+        self.rows.append((t, *(model.tip_displacement() - self.trim_tip)))
+        if self.shapes is not None:
+            self.shapes.append(_deformed(model))
+        self.balance.record(model, t)
+        self.swings.add(t, self.rows[-1][2])
         if root.has_friction and not root.slider_state()[1].all():
-            stop["slipped"] = t
-        if stop["window"] is None and swings.half_swings >= window_swings:
+            self.slipped = t
+        if self.window is None and \
+                self.swings.half_swings >= self.window_swings:
             # a little more than the periods, so the last peak is inside
-            stop["window"] = WINDOW_MARGIN * periods * swings.period()
-        if stop["window"] is None or t < stop["window"]:
+            self.window = WINDOW_MARGIN * self.periods * self.swings.period()
+        if self.window is None or t < self.window:
             return True
-        if decay_periods is None:
+        if self.decay_periods is None:
             return False
-        period = swings.period()
-        amplitude = swings.amplitudes()
-        if amplitude[-1] < decay_amplitude * amplitude[0]:
-            stop["reason"] = "amplitude"
-        elif root.has_friction and \
-                t - stop["slipped"] >= STUCK_PERIODS * period:
+        period = self.swings.period()
+        amplitude = self.swings.amplitudes()
+        if amplitude[-1] < self.decay_amplitude * amplitude[0]:
+            self.reason = "amplitude"
+        elif root.has_friction and t - self.slipped >= STUCK_PERIODS * period:
             # stuck for good: the decaying motion cannot load the sliders
             # to slip again, the friction work is final
-            stop["reason"] = "stuck"
-        elif t >= decay_periods * period:
-            stop["reason"] = "cap"
-        return stop["reason"] is None
+            self.reason = "stuck"
+        elif t >= self.decay_periods * period:
+            self.reason = "cap"
+        return self.reason is None
 
-    if solution_file is not None:
-        out = model.settings.solution.file
-        out.write, out.name, out.writePeriod = True, str(solution_file), 0.0
-    history_start = root.history_length()
-    # the bound of the record: the motion's own period is at most
-    # MAX_PERIOD_RATIO linearized ones (the joint free and soft)
-    end = MAX_PERIOD_RATIO * locked_period * (
-        WINDOW_MARGIN * periods if decay_periods is None else decay_periods)
-    simulate(model, end, step, spectral_radius, tolerance, record=record)
-    if stop["window"] is None:
-        raise RuntimeError(
-            f"no lag oscillation to identify: {swings.half_swings} half "
-            f"swings of the tip in {rows[-1][0]:.3g} s, "
-            f"{window_swings} needed for {periods:g} periods")
-    if decay_periods is not None and stop["reason"] is None:
-        stop["reason"] = "cap"
-    data = np.array(rows)
-    t, tip = data[:, 0], data[:, 1:]
-    angle = sticking = slider_work = joint_times = None
-    if root.free_joint:
-        rec = root.records(history_start)
-        joint_times, angle = rec["time"], rec["angle"]
-        sticking = rec["sticking"] if root.has_friction else None
-        slider_work = rec["work"] - work0
-    # about the equilibrium the fit finds: with friction the motion settles
-    # about another state than the trim (the sliders hold it)
-    inside = t <= stop["window"] + 0.5 * step
-    identified = identify(t[inside], tip[inside, 1], from_rest=True)
-    arrays = balance.arrays()
-    amplitudes = swings.amplitudes()
-    decay = None
-    if decay_periods is not None:
-        decay = {"stop": stop["reason"],
-                 "periods": float(t[-1] / swings.period()),
-                 "amplitude_left": float(amplitudes[-1] / amplitudes[0]),
-                 "decay_amplitude": float(decay_amplitude),
-                 "max_periods": float(decay_periods)}
-    return ReleaseResult(
-        config=config.name, collective=collective, force=float(force),
-        time=t, tip=tip, joint_angle=angle, sticking=sticking,
-        identified=identified, linearized=linearized,
-        potential_energy=energy, stored_energy=energy - loading_friction,
-        period=swings.period(), step=step,
-        wall_time=time.perf_counter() - start, trim=dict(trimmed.trim),
-        soft_region=root.soft_region(),
-        energy=arrays, energy_balance=balance.summary(energy, arrays),
-        window=float(t[inside][-1]), slider_work=slider_work,
-        joint_times=joint_times, decay=decay,
-        shape=None if shapes is None else np.array(shapes),
-        shape_trim=shape_trim,
-        model=model if solution_file is not None else None)
+    def finish(self):
+        """After the integration: the window must have been reached; a
+        record until decay that ran to the integration's end is capped."""
+        if self.window is None:
+            raise RuntimeError(
+                f"no lag oscillation to identify: {self.swings.half_swings} "
+                f"half swings of the tip in {self.rows[-1][0]:.3g} s, "
+                f"{self.window_swings} needed for {self.periods:g} periods")
+        if self.decay_periods is not None and self.reason is None:
+            self.reason = "cap"
+
+    def decay(self, end):
+        """The ``decay`` entry of the result (None without decay): how the
+        record ended at ``end`` [s], in periods and amplitude left."""
+        if self.decay_periods is None:
+            return None
+        amplitudes = self.swings.amplitudes()
+        return {"stop": self.reason,
+                "periods": float(end / self.swings.period()),
+                "amplitude_left": float(amplitudes[-1] / amplitudes[0]),
+                "decay_amplitude": float(self.decay_amplitude),
+                "max_periods": float(self.decay_periods)}
