@@ -124,3 +124,23 @@ def test_bmodes_export_says_the_pitch_link_is_left_out(tmp_path):
     blade = default_blade().replace(pitch_link_stiffness=11145.0)
     with pytest.warns(BModesExportWarning, match="pitch link"):
         export_bmodes(blade, tmp_path)
+
+
+def test_pitch_link_lag_coupling_in_time_and_frequency_domain():
+    """With the published GJ and the control system's stiffness as a pitch
+    link (tools/pitch_link_variant.py), Lin's lag mode at 8 deg is unstable
+    (linearized zeta -0.0025: the flexure's torsion moment turns the blade
+    in pitch, docs/aerodynamics.md): the release test's growing oscillation
+    has the linearized damping (measured -0.00246 against -0.00249; held
+    to 5 %) and frequency (1e-4; held to 0.5 %)."""
+    import sys
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+    from pitch_link_variant import variant
+    blade = variant(default_blade())
+    d = release_test(blade, load_configurations()["Lin"], math.radians(8.0),
+                     150.0).to_dict()
+    assert d["linearized"]["damping_ratio"] < -0.002
+    assert d["fit"]["damping_ratio"] == pytest.approx(
+        d["linearized"]["damping_ratio"], rel=0.05)
+    assert d["fit"]["frequency_hz"] == pytest.approx(
+        d["linearized"]["frequency_hz"], rel=5e-3)
