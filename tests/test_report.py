@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from rotorlag.report.findings import (FINDINGS, NOT_EVALUATED, PAPER_TABLE_1,
-                                      REPRODUCED, Extras, judge)
+                                      PARTLY, REPRODUCED, Extras, judge)
 from rotorlag.report.writers import comparison_markdown, write_report
 
 COLLECTIVES = np.arange(8.0, 21.0)
@@ -198,6 +198,21 @@ def test_estimators_are_judged_apart():
     text = comparison_markdown([item])
     assert "(the estimators differ)" in text
     assert "FFT / log decrement: not reproduced" in text
+
+
+def test_a_rise_outside_the_window_is_no_depression():
+    # Mod flat against Lin2 from 8 to 18 deg (no dip inside 12-15) but 3-7 %
+    # stiffer at 19-20 deg: the mean of all outside collectives lies above
+    # the window, yet the window is not below its neighbours, so the
+    # depression is not reproduced (the old criterion, inside against the
+    # mean outside, called it reproduced; the shipped "wide" set has this
+    # shape)
+    rows = paper_like()
+    _both(rows, "Mod", 150.0, "f", 1 / 0.97, inside)   # undo the dip
+    _both(rows, "Mod", 150.0, "f", 1.03, lambda c: c == 19)
+    _both(rows, "Mod", 150.0, "f", 1.07, lambda c: c == 20)
+    item = verdicts(rows, extras())["mod_dip"]
+    assert item["verdict"] == PARTLY, item
 
 
 def test_friction_ratio_until_decay_is_judged_not_the_window():

@@ -191,6 +191,20 @@ def _dip(rel, c):
     return float(rel[inside].mean() - rel[~inside].mean())
 
 
+def _depression(rel, c):
+    """Mean of ``rel`` inside the window minus the lower of the means of
+    its two nearest neighbours on either side, i.e. how far the window lies
+    below both sides (negative: a depression confined to the window, which
+    a rise or fall elsewhere cannot fake); None unless two collectives lie
+    inside and one on each side."""
+    inside = _inside(c)
+    below, above = c < WINDOW[0], c > WINDOW[1]
+    if inside.sum() < 2 or not below.any() or not above.any():
+        return None
+    sides = (rel[below][-2:].mean(), rel[above][:2].mean())
+    return float(rel[inside].mean() - min(sides))
+
+
 def _relative(curves, force, name, reference, key, window=None):
     """(collectives, ``name`` / ``reference`` - 1 of ``key``) where both
     have points at ``force`` (inside ``window`` [deg] if given)."""
@@ -373,17 +387,19 @@ def mod_near_lin2(curves, extras, est):
 
 
 @finding("Mod's frequency is depressed at 12-15 deg (150 N)",
-         "mean Mod/Lin2 inside 12-15 deg at least 0.5 % below its mean "
-         "outside (two collectives inside and two outside needed; partly: "
-         "below, by less)")
+         "mean Mod/Lin2 inside 12-15 deg at least 0.5 % below the means of "
+         "the two collectives next to the window on either side (partly: "
+         "below both by less, or 0.5 % below the mean of all outside)")
 def mod_dip(curves, extras, est):
     c, rel = _relative(curves, SMALL, "Mod", "Lin2", est.frequency)
-    dip = _dip(rel, c)
-    if dip is None:
-        raise Missing("two collectives inside and two outside 12-15 deg")
-    return (_state(dip < -0.005, dip < 0),
+    depth, dip = _depression(rel, c), _dip(rel, c)
+    if depth is None or dip is None:
+        raise Missing("two collectives inside 12-15 deg and two outside, "
+                      "on both sides")
+    return (_state(depth < -0.005, depth < 0 or dip < -0.005),
             f"Mod/Lin2 - 1 = {_fmt(100 * rel, 2)} % at {_fmt(c, 0)} deg; "
-            f"mean inside minus outside {100 * dip:+.2f} %")
+            f"mean inside minus the lower neighbouring side "
+            f"{100 * depth:+.2f} %, minus all outside {100 * dip:+.2f} %")
 
 
 @finding("ModLinStiff equals Mod in frequency at 12-15 deg (150 N)",
@@ -458,16 +474,18 @@ def friction_lower_at_large(curves, extras, est):
 
 
 @finding("No frequency depression for Mod at the large force",
-         "mean Mod/Lin2 inside 12-15 deg not more than 0.5 % below its mean "
-         "outside (1000 N; partly: 1 %)")
+         "mean Mod/Lin2 inside 12-15 deg not more than 0.5 % below the means "
+         "of the two collectives next to the window on either side (1000 N; "
+         "partly: 1 %)")
 def no_dip_large(curves, extras, est):
     c, rel = _relative(curves, LARGE, "Mod", "Lin2", est.frequency)
-    dip = _dip(rel, c)
-    if dip is None:
-        raise Missing("two collectives inside and two outside 12-15 deg")
-    return (_state(dip > -0.005, dip > -0.01),
+    depth = _depression(rel, c)
+    if depth is None:
+        raise Missing("two collectives inside 12-15 deg and one on each "
+                      "side")
+    return (_state(depth > -0.005, depth > -0.01),
             f"Mod/Lin2 - 1 at 1000 N = {_fmt(100 * rel, 2)} %; mean inside "
-            f"minus outside {100 * dip:+.2f} %")
+            f"minus the lower neighbouring side {100 * depth:+.2f} %")
 
 
 # -- 5.2: damping ------------------------------------------------------------------
