@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from rotorlag.report.findings import (FINDINGS, NOT_EVALUATED, PAPER_TABLE_1,
-                                      PARTLY, REPRODUCED, Extras, judge)
+                                      NOT, PARTLY, REPRODUCED, Extras,
+                                      judge)
 from rotorlag.report.writers import comparison_markdown, write_report
 
 COLLECTIVES = np.arange(8.0, 21.0)
@@ -213,6 +214,27 @@ def test_a_rise_outside_the_window_is_no_depression():
     _both(rows, "Mod", 150.0, "f", 1.07, lambda c: c == 20)
     item = verdicts(rows, extras())["mod_dip"]
     assert item["verdict"] == PARTLY, item
+
+
+def test_a_smooth_trend_is_no_confined_increase():
+    # Mod's damping rising and its friction share falling smoothly and
+    # concavely over the whole range, with a drop at the last collective
+    # (the default study's shape): above the straight line through the
+    # outside values inside the window, but not above the local trend, so
+    # no confined increase (the old criterion, the straight line through all
+    # outside values, called it reproduced)
+    rows = paper_like()
+    c = np.array(COLLECTIVES)
+    zeta = 0.03 + 0.0022 * (c - 8) - 0.00006 * (c - 8)**2
+    zeta[-1] -= 0.007
+    share = 0.83 - 0.02 * (c - 8) - 0.0006 * (c - 8)**2
+    for r in rows:
+        if r["config"] == "Mod" and r["force_n"] == 150.0:
+            i = int(np.flatnonzero(c == r["collective_deg"])[0])
+            r["damping_ratio"] = r["fit_damping_ratio"] = zeta[i]
+            r["friction_work_ratio_decay"] = share[i]
+    item = verdicts(rows, extras())["bump_in_window"]
+    assert item["verdict"] == NOT, item
 
 
 def test_friction_ratio_until_decay_is_judged_not_the_window():

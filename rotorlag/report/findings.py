@@ -697,22 +697,26 @@ def share_lower_large(curves, extras):
 
 
 def _bump(c, v):
-    """Mean excess of ``v`` inside the window over the straight line
-    through its values outside; None without two collectives inside and
-    one on each side."""
+    """Mean relative excess of ``v`` inside the window over the local
+    trend: the chord between the means of the two collectives next to the
+    window on either side (a rise or fall elsewhere, or the curvature of a
+    smooth trend over the whole range, cannot fake a confined increase);
+    None without two collectives inside and one on each side."""
     inside = _inside(c)
     below, above = c < WINDOW[0], c > WINDOW[1]
     if inside.sum() < 2 or not below.any() or not above.any():
         return None
-    out = ~inside
-    line = np.polyval(np.polyfit(c[out], v[out], 1), c[inside])
-    return float(np.mean(v[inside] - line))
+    ends = [(c[side][k].mean(), v[side][k].mean())
+            for side, k in ((below, slice(-2, None)), (above, slice(0, 2)))]
+    (c0, v0), (c1, v1) = ends
+    chord = v0 + (v1 - v0) * (c[inside] - c0) / (c1 - c0)
+    return float(np.mean(v[inside] / chord - 1.0))
 
 
 @finding("A confined increase of damping and friction share at 12-15 deg "
          "(Mod, 150 N)", "Mod's damping and friction share inside the "
-         "window above the straight line through their values outside "
-         "(partly: one of them)")
+         "window at least 2 % above the chord between the two collectives "
+         "next to it on either side (partly: one of them)")
 def bump_in_window(curves, extras, est):
     c = curves.grid(SMALL, ["Mod"], key=est.damping)
     zeta = curves.at("Mod", SMALL, est.damping, c)
@@ -721,10 +725,11 @@ def bump_in_window(curves, extras, est):
     if None in bumps:
         raise Missing("two collectives inside 12-15 deg and one on each "
                       "side")
-    up = [b > 0 for b in bumps]
+    up = [b > 0.02 for b in bumps]
     return (_state(all(up), any(up)),
-            f"mean excess over the outside trend inside 12-15 deg: zeta "
-            f"{bumps[0]:+.4f}, friction share {bumps[1]:+.3f}")
+            f"mean excess over the local trend inside 12-15 deg: zeta "
+            f"{100 * bumps[0]:+.1f} %, friction share "
+            f"{100 * bumps[1]:+.1f} %")
 
 
 @finding("Depending on trim and amplitude friction dissipates 30 % to 90 % "
