@@ -216,6 +216,17 @@ def test_a_rise_outside_the_window_is_no_depression():
     assert item["verdict"] == PARTLY, item
 
 
+def test_far_more_than_four_times_is_not_about_four():
+    # "about four times Lin's": 33x (the default study at 8 deg, where Lin
+    # is near zero thrust) is not reproduced, 7x partly, 4x reproduced
+    for factor, expected in ((33 / 4, NOT), (7 / 4, PARTLY), (1.0,
+                                                             REPRODUCED)):
+        rows = paper_like()
+        _both(rows, "Mod", 150.0, "z", factor)
+        assert verdicts(rows, extras())["mod_four_lin"]["verdict"] == \
+            expected, factor
+
+
 def test_a_smooth_trend_is_no_confined_increase():
     # Mod's damping rising and its friction share falling smoothly and
     # concavely over the whole range, with a drop at the last collective

@@ -491,12 +491,13 @@ def no_dip_large(curves, extras, est):
 # -- 5.2: damping ------------------------------------------------------------------
 
 @finding("Mod's damping is about four times Lin's at low collective (150 N)",
-         "ratio 3-5 at the lowest collective (partly: >= 2)")
+         "ratio 3-5 at the lowest collective (partly: 2-8, within a "
+         "factor two of four)")
 def mod_four_lin(curves, extras, est):
     low = _lowest(curves.grid(SMALL, ["Mod", "Lin"]))
     ratio = float(curves.at("Mod", SMALL, est.damping, [low])[0]
                   / curves.at("Lin", SMALL, est.damping, [low])[0])
-    return (_state(3.0 <= ratio <= 5.0, ratio >= 2.0),
+    return (_state(3.0 <= ratio <= 5.0, 2.0 <= ratio <= 8.0),
             f"zeta Mod / zeta Lin = {ratio:.2f} at {low:g} deg")
 
 
