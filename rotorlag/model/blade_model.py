@@ -34,9 +34,8 @@ import numpy as np
 
 import exudyn as exu
 from exudyn.itemInterface import (LoadForceVector, MarkerBodyPosition,
-                                  NodeRigidBodyRxyz,
+                                  MarkerBodyRigid, NodeRigidBodyRxyz,
                                   ObjectBeamGeometricallyExact,
-                                  MarkerBodyRigid,
                                   ObjectConnectorSpringDamper,
                                   ObjectConnectorTorsionalSpringDamper,
                                   ObjectGenericODE2, ObjectGround,
