@@ -589,7 +589,8 @@ def _model_arguments(p, default_blade, config=None, config_help=None):
         p.add_argument("--configs", metavar="FILE",
                        help="configurations TOML, or a shipped set: "
                             "default (the root model tuned to the paper's "
-                            "findings, the default), calibrated or wide")
+                            "findings, the default), calibrated, broad or "
+                            "wide")
     p.add_argument("--elements", type=int, default=9,
                    help="flexible beam elements (default 9)")
 
@@ -771,7 +772,7 @@ def build_parser():
     p.add_argument("--configs", "--configs-file", dest="configs",
                    metavar="FILE",
                    help="configurations TOML, or a shipped set: default "
-                        "(the default), calibrated or wide")
+                        "(the default), calibrated, broad or wide")
     p.add_argument("--collective", metavar="LIST|START:STOP:STEP",
                    help="collectives [deg] (default 8:20:1, stop included)")
     p.add_argument("--force", metavar="LIST",

@@ -187,7 +187,7 @@ def test_trim_json(capsys, tmp_path):
     induced_power = data["thrust_n"] * data["inflow_ratio"] * tip_speed
     assert induced_power < data["power_w"] < 1.5 * induced_power
     # the steady drag and pivot-offset moments turn the joint by a fraction
-    # of a degree (the spring's soft region is 0.70 +- 0.15 deg wide)
+    # of a degree (Table 1: 0.51 deg at 8 deg)
     assert 0 < abs(data["joint_angle_deg"]) < 1.0
     assert (tmp_path / "t.png").stat().st_size > 1000
     code, out, _ = run(capsys, "trim", "--collective", "8", "--json")

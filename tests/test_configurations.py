@@ -155,31 +155,29 @@ def test_bad_configuration_files(tmp_path, text, words):
 def test_trimmed_sweep_angle_against_table_1():
     # paper Table 1: static sweep angle of the joint in hover trim with the
     # nonlinear spring and no friction. REGRESSION PINS, not validation:
-    # the spring's soft stiffness and the pivot offset are tuned to the 8
-    # and 20 deg values (tools/tune_rom.py), so those hold to the tuner's
-    # 1e-4 deg; the untuned 14 deg value (+0.104 deg against the paper's
-    # +0.046) is no closer to the paper than a straight line between the
-    # tuned ends (-0.003 deg), so Table 1 validates nothing beyond its two
-    # tuned points and is pinned here at today's value. What it does show:
-    # the sign change between 14 and 16 deg, where the paper has it between
-    # 14 and 20 deg.
+    # the spring's soft stiffness, the pivot offset and the centre of its
+    # soft region are solved from all three values (tools/tune_rom.py), so
+    # they hold to the rounding of the shipped parameters (measured
+    # 0.50862 / 0.04526 / -0.51543 deg: 3e-4 deg). Table 1 validates nothing
+    # here; what it shows: the sign change between 14 and 16 deg, where the
+    # paper has it between 14 and 20 deg.
     from rotorlag.analysis.trim import hover_trim
     blade = default_blade()
     config = load_configurations()["ModNoFrict"]
     sweep = {c: hover_trim(blade, math.radians(c), config).joint_angle_deg
              for c in (8, 14, 16, 20)}
     assert sweep[8] == pytest.approx(0.5089, abs=1e-3)
+    assert sweep[14] == pytest.approx(0.0456, abs=1e-3)
     assert sweep[20] == pytest.approx(-0.5152, abs=1e-3)
-    assert sweep[14] == pytest.approx(0.104, abs=0.005)
     assert sweep[14] > 0 > sweep[16]
 
 
 def test_the_wide_set_has_table_1_and_lower_frequencies_at_large_amplitude():
     # the shipped set "wide" (docs/attachment.md, the second search): a soft
     # region -0.25 +- 1.0 deg; its three sweep angles are within 0.04 deg of
-    # Table 1 (measured -0.023, +0.038, -0.016), where the default misses
+    # Table 1 (measured -0.023, +0.038, -0.016), where the broad set misses
     # 14 deg by 0.058; and Mod oscillates lower at 1000 N than at 150 N at
-    # 14 deg (measured -2.5 %, the paper's finding), where the default's
+    # 14 deg (measured -2.5 %, the paper's finding), where the broad set's
     # joint reaches its stiff regime (+3.6 %)
     from rotorlag.analysis.release import release_test
     from rotorlag.analysis.trim import hover_trim
@@ -193,12 +191,13 @@ def test_the_wide_set_has_table_1_and_lower_frequencies_at_large_amplitude():
                            wide["ModNoFrict"]).joint_angle_deg
         assert angle == pytest.approx(paper, abs=0.04)
     ratio = {}
-    for name, configs in (("wide", wide), ("default", load_configurations())):
+    for name, configs in (("wide", wide), ("broad",
+                                           load_configurations("broad"))):
         f = [release_test(blade, configs["Mod"], math.radians(14), force,
                           steps_per_period=100).to_dict()["fit"]
              ["frequency_hz"] for force in (150.0, 1000.0)]
         ratio[name] = f[1] / f[0]
-    assert ratio["wide"] < 0.995 and ratio["default"] > 1.02
+    assert ratio["wide"] < 0.995 and ratio["broad"] > 1.02
 
 
 def test_joint_locked_at_the_trim_angle_keeps_the_trim_state():

@@ -265,15 +265,19 @@ def test_locked_reference_is_the_locked_configuration(blade, configs, lin):
 def test_soft_regime_mod_is_modlinstiff(blade, configs):
     # Where the joint stays in the soft regime of the nonlinear spring, Mod
     # is ModLinStiff exactly (the same torque at every visited angle): the
-    # same frequency and damping to round-off (paper Fig. 19 a, 12-15 deg)
+    # same frequency and damping to round-off (paper Fig. 19 a, 12-15 deg).
+    # At 150 N the first swing of the default's narrow soft region
+    # (0.157 +- 0.25 deg before the blend) reaches the blend (then within
+    # 0.6 %, the study's finding 11); 75 N stays inside
     theta = math.radians(14)
-    mod = release_test(blade, configs["Mod"], theta, 150.0,
+    mod = release_test(blade, configs["Mod"], theta, 75.0,
                        steps_per_period=100)
     spring = configs["Mod"].rom.spring
-    soft = math.degrees(spring.transition - spring.width / 2)
+    half = spring.transition - spring.width / 2
+    soft = np.degrees([spring.center - half, spring.center + half])
     lo, hi = mod.to_dict()["joint_angle_range_deg"]
-    assert -soft < lo < hi < soft, "the 14 deg / 150 N point must stay soft"
-    linstiff = release_test(blade, configs["ModLinStiff"], theta, 150.0,
+    assert soft[0] < lo < hi < soft[1], "14 deg / 75 N must stay soft"
+    linstiff = release_test(blade, configs["ModLinStiff"], theta, 75.0,
                             steps_per_period=100)
     for key in ("frequency_hz", "damping_ratio"):
         assert mod.identified["fit"][key] == pytest.approx(

@@ -280,7 +280,7 @@ def test_other_settings_are_refused(local_study, tmp_path, capsys):
     assert point_files(out) == sorted(n + ".json" for n in NAMES)
     # a changed root model concerns the joint configurations only: Lin's
     # points (a clamped blade) are kept, Mod's change is named
-    soft = text.replace("k_soft = 3.872e+04", "k_soft = 4.0e+04")
+    soft = text.replace("k_soft = 2.771e+04", "k_soft = 3.0e+04")
     assert soft != text
     path.write_text(soft)
     kept = run_study(out, configs=["Lin"], collectives_deg=[8.0, 14.0],

@@ -38,11 +38,13 @@ NAMES = ("Lin", "Lin2", "Mod", "ModNoFrict", "ModLinStiff")
 
 #: Configuration sets shipped with the package, by name: ``default`` (the
 #: root model tuned to the paper's findings), ``calibrated`` (the root
-#: model calibrated from the shipped reference moment-angle data) and
-#: ``wide`` (a wide soft region off centre, the other side of the trade-off:
-#: docs/attachment.md). ``--configs NAME`` selects one.
+#: model calibrated from the shipped reference moment-angle data),
+#: ``broad`` (the default before the third search) and ``wide`` (a wide soft
+#: region off centre, the other side of a trade-off: docs/attachment.md).
+#: ``--configs NAME`` selects one.
 SHIPPED = {"default": "configurations.toml",
            "calibrated": "configurations_calibrated.toml",
+           "broad": "configurations_broad.toml",
            "wide": "configurations_wide.toml"}
 
 
