@@ -329,11 +329,11 @@ def test_opposite_force_with_the_backlash_spring(blade, configs):
     # work ratio of 0.86 at -150 N against 0.24 at +150 N and a fit damping
     # of 0.045 against a log decrement of 0.014. The backlash spring's soft
     # region is not centred on the trim angle, so the two directions differ
-    # physically, but only a little: measured (100 steps a period) ratio
-    # 0.569 / 0.606, fit damping 0.0379 / 0.0389, log decrement 0.0334 /
-    # 0.0388: the decay at -150 N is less exponential (friction damping
-    # depends on amplitude), so the estimators are held to 15 % there, 2 %
-    # at +150 N, against the factor of 3 of the defect.
+    # physically, but only a little: measured (100 steps a period, -150 /
+    # +150 N) ratio 0.595 / 0.632, fit damping 0.0453 / 0.0459, log
+    # decrement 0.0401 / 0.0460: the decay at -150 N is less exponential
+    # (friction damping depends on amplitude), so the estimators are held
+    # to 15 % there, 2 % at +150 N, against the factor of 3 of the defect.
     theta = math.radians(10.0)
     lead, lag = (release_test(blade, configs["Mod"], theta, f,
                               steps_per_period=100).to_dict()
