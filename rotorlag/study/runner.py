@@ -322,6 +322,22 @@ class _Progress:
             self.bar.close()
 
 
+def _grid_defaults(quick, configs, collectives_deg, forces_n,
+                   steps_per_period, periods):
+    """The study's configurations, collectives, forces, steps a period and
+    periods, the defaults (or :data:`QUICK`'s) where not given."""
+    defaults = QUICK if quick else {
+        "collectives": DEFAULT_COLLECTIVES, "forces": DEFAULT_FORCES,
+        "steps_per_period": STEPS_PER_PERIOD, "periods": 3.0}
+    return (list(NAMES if configs is None else configs),
+            list(defaults["collectives"] if collectives_deg is None
+                 else collectives_deg),
+            list(defaults["forces"] if forces_n is None else forces_n),
+            (defaults["steps_per_period"] if steps_per_period is None
+             else steps_per_period),
+            defaults["periods"] if periods is None else periods)
+
+
 def run_study(out, configs=None, collectives_deg=None, forces_n=None, *,
               workers=None, scheduler=None, blade=None,
               configurations_file=None, steps_per_period=None, periods=None,
@@ -386,16 +402,9 @@ def run_study(out, configs=None, collectives_deg=None, forces_n=None, *,
         On Ctrl-C (finished points are kept).
     """
     out = Path(out)
-    defaults = QUICK if quick else {
-        "collectives": DEFAULT_COLLECTIVES, "forces": DEFAULT_FORCES,
-        "steps_per_period": STEPS_PER_PERIOD, "periods": 3.0}
-    collectives_deg = list(defaults["collectives"] if collectives_deg is None
-                           else collectives_deg)
-    forces_n = list(defaults["forces"] if forces_n is None else forces_n)
-    steps_per_period = (defaults["steps_per_period"]
-                        if steps_per_period is None else steps_per_period)
-    periods = defaults["periods"] if periods is None else periods
-    configs = list(NAMES if configs is None else configs)
+    configs, collectives_deg, forces_n, steps_per_period, periods = \
+        _grid_defaults(quick, configs, collectives_deg, forces_n,
+                       steps_per_period, periods)
     workers = (os.cpu_count() or 1) if workers is None else workers
     if not (isinstance(workers, int) and workers >= 1):
         raise InputError.of("workers", workers, "expected at least 1")
