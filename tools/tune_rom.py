@@ -32,6 +32,7 @@ skips the candidates already there)::
     PYTHONPATH=. python tools/tune_rom.py show --out tune
     PYTHONPATH=. python tools/tune_rom.py table1 --transition 0.7 --width 0.3 --center
     PYTHONPATH=. python tools/tune_rom.py studies 0.75,0.4,1.5e6 1.0,0.4,1.5e6,0.3
+    PYTHONPATH=. python tools/tune_rom.py studies 0.35,0.2,6e4,0.157 --sliders 1.5e5,6e4,80,150
 
 The search is coarse to fine: a grid of slider sets on the spring of
 today's default, then spring shapes around the best slider sets, then a
@@ -508,13 +509,14 @@ def configurations_file(cand, path):
                           + text[end:])
 
 
-def studies(springs, out, steps=STEPS_PER_PERIOD):
-    """The second search: for each spring (transition, width [deg],
-    k_stiff [N m/rad], optional fixed centre [deg]) with the default's
-    sliders, Table 1 solved (with the centre, unless fixed), then a full
-    default study at ``steps`` a period whose verdicts of the 31 findings
-    are the judgement. One line per candidate in ``OUT/studies.jsonl``
-    (resumable); about 65 s a candidate on 2 cores."""
+def studies(springs, out, steps=STEPS_PER_PERIOD, sliders=None):
+    """The second and third searches: for each spring (transition, width
+    [deg], k_stiff [N m/rad], optional fixed centre [deg]) with the
+    default's sliders or ``sliders`` ((k1, k2) [N m/rad], (T1, T2) [N m]),
+    Table 1 solved (with the centre, unless fixed), then a full default
+    study at ``steps`` a period whose verdicts of the 31 findings are the
+    judgement. One line per candidate in ``OUT/studies.jsonl`` (resumable);
+    about 65 s a candidate on 2 cores."""
     import re
     import subprocess
     out = Path(out)
@@ -524,14 +526,20 @@ def studies(springs, out, steps=STEPS_PER_PERIOD):
             if log.exists() else set())
     mod = load_configurations()["Mod"]
     model = build_model(default_blade(), mod)
-    sliders = {"k": [float(k) for k in mod.rom.friction.k],
-               "slip_nm": [float(t) for t in model.root.attachment
-                           .slip_torques(model.root.axial_force(model))]}
+    if sliders is None:
+        sliders = {"k": [float(k) for k in mod.rom.friction.k],
+                   "slip_nm": [float(t) for t in model.root.attachment
+                               .slip_torques(model.root.axial_force(model))]}
+        tag = ""
+    else:
+        sliders = {"k": list(sliders[0]), "slip_nm": list(sliders[1])}
+        tag = "_s" + "_".join(f"{v:g}" for v in sliders["k"]
+                              + sliders["slip_nm"])
     for spring in springs:
         transition, width, k_stiff = spring[:3]
         fixed = spring[3] if len(spring) > 3 else None
         name = f"t{transition:g}_w{width:g}_k{k_stiff:g}" + (
-            "" if fixed is None else f"_c{fixed:g}")
+            "" if fixed is None else f"_c{fixed:g}") + tag
         if name in done:
             continue
         cand = dict(sliders, k_stiff=k_stiff, transition_deg=transition,
@@ -580,6 +588,9 @@ def main(argv=None):
                         "fixed centre [deg] (default: fitted)")
     v.add_argument("--out", default="tune-studies")
     v.add_argument("--steps", type=int, default=STEPS_PER_PERIOD)
+    v.add_argument("--sliders", metavar="K1,K2,T1,T2",
+                   help="slider stiffnesses [N m/rad] and slip torques [N m] "
+                        "(default: the default set's)")
     w = sub.add_parser("show", help="the best candidates of a search")
     w.add_argument("--out", default="tune")
     w.add_argument("--top", type=int, default=10)
@@ -600,8 +611,12 @@ def main(argv=None):
     elif args.command == "search":
         search(args.out, args.workers)
     elif args.command == "studies":
+        sliders = None
+        if args.sliders:
+            k1, k2, t1, t2 = (float(x) for x in args.sliders.split(","))
+            sliders = ((k1, k2), (t1, t2))
         studies([[float(x) for x in text.split(",")] for text in args.springs],
-                args.out, args.steps)
+                args.out, args.steps, sliders)
     else:
         rows = show(args.out, args.top)
         if args.toml and rows:
