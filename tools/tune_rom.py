@@ -52,6 +52,8 @@ import itertools
 import json
 import math
 import multiprocessing
+import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -517,8 +519,6 @@ def studies(springs, out, steps=STEPS_PER_PERIOD, sliders=None):
     study at ``steps`` a period whose verdicts of the 31 findings are the
     judgement. One line per candidate in ``OUT/studies.jsonl`` (resumable);
     about 65 s a candidate on 2 cores."""
-    import re
-    import subprocess
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     log = out / "studies.jsonl"

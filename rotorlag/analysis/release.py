@@ -503,15 +503,15 @@ def release_test(blade, config, collective, force, periods=3.0,
     locked_period = 1.0 / linearized["frequency_hz"]
     step = _time_step(step, locked_period, steps_per_period)
     trim_tip = model.tip_displacement()
-    trim_state_q = np.array(model.mbs.systemData.GetODE2Coordinates())
+    trim_coordinates = np.array(model.mbs.systemData.GetODE2Coordinates())
     shape_trim = _deformed(model) if record_shape else None
     root = model.root
     work_trim = root.friction_work().sum()
-    energy = _deflect(model, blade, force, load_steps, trim_tip)
+    energy = _deflect(model, force, load_steps, trim_tip)
     work0 = root.friction_work()
     loading_friction = float(np.sum(work0) - work_trim)
     model.set_tip_force([0.0, 0.0, 0.0])
-    motion = FreeMotion(model, trim_tip, trim_state_q, periods,
+    motion = FreeMotion(model, trim_tip, trim_coordinates, periods,
                         decay_periods, decay_amplitude, record_shape)
     if solution_file is not None:
         out = model.settings.solution.file
@@ -583,7 +583,7 @@ def _time_step(step, locked_period, steps_per_period):
     return step
 
 
-def _deflect(model, blade, force, load_steps, trim_tip):
+def _deflect(model, force, load_steps, trim_tip):
     """Load the tip force from zero in ``load_steps`` static steps (the
     sliders follow the path); the work of the force along it [J] (the
     paper's estimate of the energy put in)."""
@@ -595,10 +595,11 @@ def _deflect(model, blade, force, load_steps, trim_tip):
                          f"needs a tip force of small motion about the "
                          f"trim", "force") from None
     deflection = float(np.linalg.norm(model.tip_displacement() - trim_tip))
-    if deflection > MAX_DEFLECTION * blade.radius:
+    radius = model.blade.radius
+    if deflection > MAX_DEFLECTION * radius:
         raise InputError(
             f"force = {force:g} N deflects the tip by {deflection:.3g} m, "
-            f"more than {MAX_DEFLECTION:g} of the radius {blade.radius:g} m: "
+            f"more than {MAX_DEFLECTION:g} of the radius {radius:g} m: "
             f"outside the range of a release test (the airloads and the "
             f"linearized reference assume small motion about the trim)",
             "force")
@@ -607,7 +608,7 @@ def _deflect(model, blade, force, load_steps, trim_tip):
 
 class FreeMotion:
     """The record of a release's free motion and its stop criterion, called
-    by the time integration after every step (``record(model, t)``): the
+    by the time integration after every step (``motion(model, t)``): the
     tip from its trim position, the deformed blade (``record_shape``), the
     energy balance and the swing counter; it stops the integration once the
     window of ``periods`` periods of the motion is recorded, or with
@@ -615,15 +616,15 @@ class FreeMotion:
     ``decay_amplitude`` of the first), the sliders have all stuck for
     :data:`STUCK_PERIODS` periods, or at the cap of ``decay_periods``."""
 
-    def __init__(self, model, trim_tip, trim_state, periods, decay_periods,
-                 decay_amplitude, record_shape):
+    def __init__(self, model, trim_tip, trim_coordinates, periods,
+                 decay_periods, decay_amplitude, record_shape):
         self.trim_tip = trim_tip
         self.periods = periods
         self.decay_periods = decay_periods
         self.decay_amplitude = decay_amplitude
         self.rows = [(0.0, *(model.tip_displacement() - trim_tip))]
         self.shapes = [_deformed(model)] if record_shape else None
-        self.balance = EnergyBalance(model, steady_state=trim_state)
+        self.balance = EnergyBalance(model, steady_state=trim_coordinates)
         self.balance.record(model, 0.0)
         self.swings = SwingCounter(self.rows[0][2])
         self.window_swings = math.ceil(2 * periods - 1e-9)

@@ -29,6 +29,7 @@ dissipated by slider i over a step is ``T_i |z_new - z|``.
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -89,7 +90,7 @@ class NonlinearSpring:
         """Restoring torque M(phi) [N m] (zero at phi = 0; odd for a
         centred soft region)."""
         u = np.asarray(angle, dtype=float) - self.center
-        return self._centred(u) + self._centred_of(self.center)
+        return self._centred(u) + self._offset
 
     def _centred(self, phi):
         """The odd law about the centre, at ``phi`` from it [N m]."""
@@ -109,8 +110,13 @@ class NonlinearSpring:
         """:meth:`torque` of one angle as a Python float (the joint's user
         function calls it every Newton iteration; numpy's overhead on
         scalars was most of its cost)."""
-        return (self._centred_of(phi - self.center)
-                + self._centred_of(self.center))
+        return self._centred_of(phi - self.center) + self._offset
+
+    @functools.cached_property
+    def _offset(self):
+        """The centred law at the centre, ``-M_c(-center)`` [N m]: what makes
+        ``M(0) = 0`` (once per spring, not per Newton iteration)."""
+        return self._centred_of(self.center)
 
     def _centred_of(self, phi):
         a = abs(phi)
@@ -130,7 +136,7 @@ class NonlinearSpring:
         phi = np.asarray(angle, dtype=float)
         c = self.center
         return (self._centred_energy(phi - c) - self._centred_energy(-c)
-                + self._centred_of(c) * phi)
+                + self._offset * phi)
 
     def _centred_energy(self, u):
         a = np.abs(u)
