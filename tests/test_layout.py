@@ -12,7 +12,8 @@ TOP = Path(__file__).resolve().parents[1]
 #: ones before it.
 LAYERS = ["rotorlag.errors", "rotorlag.physics", "rotorlag.inputs",
           "rotorlag.plots", "userfunctions", "rotorlag.model",
-          "rotorlag.analysis", "rotorlag.study", "rotorlag.report",
+          "rotorlag.analysis", "rotorlag.rotor", "rotorlag.study",
+          "rotorlag.report",
           "rotorlag.cli"]
 
 

@@ -1,0 +1,110 @@
+"""The elastic blade of a configuration, linearized about its hover trim
+(or its static equilibrium in vacuo) and reduced to a few modes, as the
+:class:`rotorlag.rotor.system.BladeLinear` of the rotor on its support.
+
+The blade's linearization (:meth:`rotorlag.model.blade_model.BladeModel.
+jacobians`) is on its full coordinates ``q`` with constraints ``C q = 0``.
+The hub coupling needs, in those coordinates,
+
+- ``T`` (``q`` per unit in-plane translation of the blade frame): every
+  rigid-body node moved by it, so ``T^T M T`` is the blade's mass and
+  ``T^T M`` the first moment per coordinate;
+- the airload Jacobians alone, ``K_a = K - K_vac`` and ``D_a = D - D_vac``,
+  with ``K_vac``, ``D_vac`` of the same model without airloads at the same
+  state: the hub's velocity changes the air velocity of every section
+  as a rigid translation does (``D_a T``), and the airload perturbation's
+  in-plane resultant ``T^T (K_a q + D_a q')`` acts on the hub.
+
+The blade is projected on its lowest undamped modes at that state (their
+names, lag1, flap1, ..., are those of the single-blade analyses) plus one
+Krylov vector per mode, ``K^-1 D phi``, that the Coriolis, structural and
+aerodynamic damping move them by (:meth:`rotorlag.physics.linear.
+LinearSystem.reduced`), orthogonalized against the modes in the mass
+metric and named ``residual``.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg
+
+import exudyn as exu
+
+from rotorlag.analysis.trim import hover_trim
+from rotorlag.model.build import build_model
+from rotorlag.physics.linear import classify, label_modes, motion_shares
+from rotorlag.rotor.system import BladeLinear
+
+#: Blade modes kept by default (lag1, flap1, flap2, lag2, torsion1 and the
+#: next, on the default blade).
+N_MODES = 6
+
+
+def linearized_blade(model, vacuum=None, n_modes=N_MODES):
+    """The :class:`BladeLinear` of an assembled, trimmed (or statically
+    solved) model; ``vacuum``: the same model without airloads (for the
+    airload Jacobians; None: the model has none)."""
+    m, k, d, c = model.jacobians()
+    size = m.shape[0]
+    t = translation_of(model, size)
+    null = scipy.linalg.null_space(c) if c.size else np.eye(size)
+    if vacuum is not None:
+        vacuum.mbs.systemData.SetODE2Coordinates(
+            model.mbs.systemData.GetODE2Coordinates(
+                configuration=exu.ConfigurationType.Initial), configuration=exu.ConfigurationType.Initial)
+        _, k_vac, d_vac, _ = vacuum.jacobians()
+        k_a, d_a = k - k_vac, d - d_vac
+    else:
+        k_a = d_a = np.zeros_like(k)
+    mz, kz, dz = (null.T @ x @ null for x in (m, k, d))
+    sym_k, sym_m = 0.5 * (kz + kz.T), 0.5 * (mz + mz.T)
+    _, phi = scipy.linalg.eigh(sym_k, sym_m, subset_by_index=[0, n_modes - 1])
+    shapes = null @ phi
+    n_node = 6 * len(model.nodes)
+    names = label_modes(classify(motion_shares(
+        shapes[:n_node], model.mesh.mass, model.mesh.inertia,
+        len(model.nodes))))
+    krylov = np.linalg.solve(kz, dz @ phi)
+    krylov -= phi @ (phi.T @ sym_m @ krylov)
+    krylov, _ = np.linalg.qr(krylov)
+    basis = np.hstack([phi, krylov])
+    names = names + [f"residual{i + 1}" for i in range(n_modes)]
+    kinds = [n.rstrip("0123456789") for n in names]
+    full = null @ basis
+    return BladeLinear(
+        mass=basis.T @ mz @ basis, damping=basis.T @ dz @ basis,
+        stiffness=basis.T @ kz @ basis,
+        first_moment=t.T @ m @ full,
+        blade_mass=float((t.T @ m @ t)[0, 0]),
+        names=names, kinds=kinds,
+        hub_velocity_load=full.T @ d_a @ t,
+        force_stiffness=t.T @ k_a @ full,
+        force_damping=t.T @ d_a @ full,
+        force_hub_velocity=t.T @ d_a @ t)
+
+
+def translation_of(model, size):
+    """``T`` (``size`` coordinates, 2): the in-plane translation (x
+    radial, y lead) of every rigid-body node."""
+    mbs = model.mbs
+    t = np.zeros((size, 2))
+    for i in range(mbs.systemData.NumberOfNodes()):
+        if mbs.GetNode(i)["nodeType"] == "RigidBodyRxyz":
+            j = mbs.GetNodeODE2Index(i)
+            t[j, 0] = t[j + 1, 1] = 1.0
+    return t
+
+
+def elastic_blade(blade, config, rotor_speed, collective, aero=None,
+                  n_elements=9, n_modes=N_MODES):
+    """The :class:`BladeLinear` of ``config`` on ``blade`` at
+    ``rotor_speed`` [rad/s] and ``collective`` [rad], trimmed in hover
+    with ``aero`` (:class:`rotorlag.physics.aero.AeroSettings`; None: in
+    vacuo, about the static equilibrium)."""
+    model = build_model(blade, config, rotor_speed, collective, n_elements,
+                        aero=aero)
+    if aero is None:
+        model.solve_static()
+        return linearized_blade(model, None, n_modes)
+    hover_trim(blade, collective, model=model)
+    vacuum = build_model(blade, config, rotor_speed, collective, n_elements)
+    return linearized_blade(model, vacuum, n_modes)

@@ -1,0 +1,147 @@
+"""Ground resonance over rotor speed: the rotor's modes on its support at
+each speed (Coleman or Floquet, :mod:`rotorlag.rotor.stability`), tracked
+from speed to speed by MAC as in the Campbell diagram, the largest real
+part of all eigenvalues and the speed ranges where it is positive.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from rotorlag.physics.linear import one_blas_thread
+from rotorlag.rotor.stability import coleman_modes, floquet_modes
+
+METHODS = ("coleman", "floquet")
+
+
+def _mac(a, b, weight):
+    num = np.abs(a.conj() @ (weight * b))**2
+    return num / max((a.conj() @ (weight * a)).real
+                     * (b.conj() @ (weight * b)).real, 1e-300)
+
+
+@dataclass
+class ResonanceResult:
+    """Modes of the rotor on its support over rotor speed.
+
+    omega : (n,) rotor speeds [rad/s]
+    names : the tracked modes' names (at the lowest speed)
+    eigenvalues : (n_modes, n) complex [1/s], fixed frame, Im >= 0
+    max_real_part : (n,) the largest real part of all eigenvalues [1/s]
+    """
+
+    omega: np.ndarray
+    method: str
+    names: list
+    eigenvalues: np.ndarray
+    max_real_part: np.ndarray
+    body_frequencies_hz: tuple = ()
+    info: dict = field(default_factory=dict)
+
+    def unstable_ranges(self):
+        """Speed intervals [rad/s] where the largest real part is positive,
+        the edges interpolated linearly between the speeds."""
+        w, r = self.omega, self.max_real_part
+        out, start = [], None
+        for i in range(len(w)):
+            if r[i] > 0 and start is None:
+                start = w[0] if i == 0 else _zero(w[i - 1], w[i], r[i - 1],
+                                                  r[i])
+            if r[i] <= 0 and start is not None:
+                out.append([start, _zero(w[i - 1], w[i], r[i - 1], r[i])])
+                start = None
+        if start is not None:
+            out.append([start, w[-1]])
+        return out
+
+    def mode(self, name):
+        return self.eigenvalues[self.names.index(name)]
+
+    def to_dict(self):
+        modes = []
+        for name, s in zip(self.names, self.eigenvalues):
+            modes.append({
+                "name": name,
+                "frequency_hz": (np.abs(s.imag) / (2 * math.pi)).tolist(),
+                "damping_ratio": (-s.real / np.maximum(np.abs(s), 1e-300))
+                .tolist(),
+                "real_part_per_s": s.real.tolist()})
+        out = {"omega_rad_s": self.omega.tolist(), "method": self.method,
+               "modes": modes,
+               "max_real_part_per_s": self.max_real_part.tolist(),
+               "unstable_omega_rad_s": self.unstable_ranges()}
+        out.update(self.info)
+        return out
+
+    def to_json(self, **kwargs):
+        return json.dumps(self.to_dict(), **kwargs)
+
+
+def _zero(w0, w1, r0, r1):
+    return float(w0 + (w1 - w0) * r0 / (r0 - r1)) if r0 != r1 else float(w0)
+
+
+def modes_at(system, method="coleman"):
+    """Named modes of one :class:`rotorlag.rotor.system.RotorSystem`."""
+    if method not in METHODS:
+        from rotorlag.errors import InputError
+        raise InputError.of("method", method,
+                            f"expected one of {', '.join(METHODS)}")
+    with one_blas_thread():
+        return (coleman_modes if method == "coleman" else
+                floquet_modes)(system)
+
+
+def sweep(systems, omegas, method="coleman", n_modes=None, progress=None):
+    """The :class:`ResonanceResult` of ``systems(omega)`` (a function
+    giving the rotor system at a speed) over ``omegas``; the lowest
+    ``n_modes`` oscillating modes of the first speed are tracked (default
+    all that every speed has)."""
+    omegas = np.asarray(omegas, dtype=float)
+    per_speed, weights, max_real = [], None, []
+    for i, om in enumerate(omegas):
+        system = systems(om)
+        modes = modes_at(system, method)
+        weights = system.multiblade_weight()
+        max_real.append(max(m.eigenvalue.real for m in modes))
+        per_speed.append([m for m in modes if m.eigenvalue.imag > 0])
+        if progress is not None:
+            progress(i + 1, len(omegas))
+    count = min(len(m) for m in per_speed)
+    if n_modes is not None:
+        count = min(count, n_modes)
+    tracked = per_speed[0][:count]
+    names = _unique_names([m.name for m in tracked])
+    values = np.zeros((count, len(omegas)), dtype=complex)
+    values[:, 0] = [m.eigenvalue for m in tracked]
+    for j in range(1, len(omegas)):
+        candidates = per_speed[j]
+        mac = np.array([[_mac(a.shape, b.shape, weights)
+                         for b in candidates] for a in tracked])
+        # a small preference for the nearest eigenvalue breaks MAC ties of
+        # degenerate pairs (collective and reactionless)
+        distance = np.array([[abs(a.eigenvalue - b.eigenvalue)
+                              for b in candidates] for a in tracked])
+        cost = -mac + 1e-3 * distance / max(distance.max(), 1e-300)
+        rows, cols = linear_sum_assignment(cost)
+        order = [None] * count
+        for r, c in zip(rows, cols):
+            order[r] = candidates[c]
+        tracked = order
+        values[:, j] = [m.eigenvalue for m in tracked]
+    return ResonanceResult(omega=omegas, method=method, names=names,
+                           eigenvalues=values,
+                           max_real_part=np.array(max_real))
+
+
+def _unique_names(names):
+    seen, out = {}, []
+    for name in names:
+        seen[name] = seen.get(name, 0) + 1
+        out.append(name if names.count(name) == 1 else
+                   f"{name} #{seen[name]}")
+    return out

@@ -1,0 +1,169 @@
+"""The rotor on its support (rotorlag/rotor): multiblade (Coleman) and
+Floquet analyses against the closed forms of the classical rotor, and
+against each other.
+
+The classical rotor (Coleman and Feingold, NACA Report 1351, 1958): N
+rigid blades on lag hinges at offset e, a hub of mass M_h on springs K_h
+in x and y (isotropic). In complex multiblade coordinates
+``zeta = zeta_1c + i zeta_1s`` and hub ``X = x + i y``, a whirl
+``e^{i w t}`` (w signed: positive with the rotor) obeys
+
+    (w0^2 - (w - Omega)^2) (wh^2 - w^2) = kappa w^4,
+    w0^2 = e S Omega^2 / I,  wh^2 = K_h / M_t,  kappa = N S^2 / (2 I M_t)
+
+(M_t = M_h + N m): four real roots where stable; a complex pair inside
+the instability zone around the coincidence of the regressing lag
+``(1 - nu) Omega`` with the body frequency ``wh``. The zone edges below are
+the speeds where that quartic (numpy.roots, not the code's matrices) gains
+or loses its complex pair.
+"""
+import math
+
+import numpy as np
+import pytest
+
+from rotorlag.errors import InputError
+from rotorlag.rotor.resonance import sweep
+from rotorlag.rotor.stability import coleman_modes, floquet_modes
+from rotorlag.rotor.system import RotorSystem, rigid_lag_blade
+
+# a uniform rigid blade 5 m from its hinge, hinge at 0.3 m
+MASS, LENGTH, OFFSET = 50.0, 5.0, 0.3
+S, I = MASS * LENGTH / 2, MASS * LENGTH**2 / 3
+NU = math.sqrt(OFFSET * S / I)          # lag frequency per rev, 0.30
+HUB_MASS, HUB_STIFFNESS = 8000.0, 1.6e6
+
+
+def rotor(omega, n_blades=4, lag_damping=0.0, hub_damping=0.0,
+          dampers=None, hub_mass=HUB_MASS, stiffness=(HUB_STIFFNESS,) * 2):
+    dampers = dampers or [lag_damping] * n_blades
+    blades = [rigid_lag_blade(MASS, S, I, OFFSET, omega, damping=c)
+              for c in dampers]
+    return RotorSystem(blades, np.eye(2) * hub_mass,
+                       np.eye(2) * hub_damping, np.diag(stiffness), omega)
+
+
+def growth(omega, **kwargs):
+    return max(m.eigenvalue.real for m in coleman_modes(rotor(omega,
+                                                              **kwargs)))
+
+
+def closed_form_unstable(omega, n_blades=4):
+    total = HUB_MASS + n_blades * MASS
+    wh2 = HUB_STIFFNESS / total
+    kappa = n_blades * S**2 / (2 * I * total)
+    blade = np.poly1d([-1.0, 2 * omega, (NU**2 - 1) * omega**2])
+    hub = np.poly1d([-1.0, 0.0, wh2])
+    roots = np.roots((blade * hub - np.poly1d([kappa, 0, 0, 0, 0])).coeffs)
+    return np.abs(roots.imag).max() > 1e-6 * np.abs(roots).max()
+
+
+def edge(unstable, stable_at, unstable_at, tol=1e-7):
+    """The speed between a stable and an unstable one where ``unstable``
+    switches, by bisection."""
+    a, b = stable_at, unstable_at
+    while abs(b - a) > tol * abs(b):
+        mid = 0.5 * (a + b)
+        a, b = (mid, b) if not unstable(mid) else (a, mid)
+    return 0.5 * (a + b)
+
+
+def test_instability_zone_edges_match_coleman_and_feingold():
+    wh = math.sqrt(HUB_STIFFNESS / (HUB_MASS + 4 * MASS))
+    centre = wh / (1 - NU)                # the coincidence, 19.9 rad/s
+    assert not closed_form_unstable(0.7 * centre)
+    assert closed_form_unstable(centre)
+    assert not closed_form_unstable(1.4 * centre)
+
+    def code(om):
+        return growth(om) > 1e-8 * om
+    for outside in (0.7 * centre, 1.4 * centre):
+        exact = edge(closed_form_unstable, outside, centre)
+        ours = edge(code, outside, centre)
+        assert ours == pytest.approx(exact, rel=5e-3)
+        # the code and the closed form are the same equation: much closer
+        # than the required 0.5 %
+        assert ours == pytest.approx(exact, rel=1e-5)
+    lower = edge(closed_form_unstable, 0.7 * centre, centre)
+    upper = edge(closed_form_unstable, 1.4 * centre, centre)
+    assert lower < centre < upper
+
+
+def test_zone_closes_with_the_damping_deutsch_asks():
+    """Deutsch's criterion at the coincidence (small damping and
+    coupling; derivation in docs/resonance.md): with a = c / (2 I) and
+    b = C / (2 M_t), stable when ``a b >= N S^2 w_r^3 / (8 I M_t w0)``,
+    w_r = (1 - nu) Omega = wh the coincidence frequency, w0 = nu Omega."""
+    total = HUB_MASS + 4 * MASS
+    wh = math.sqrt(HUB_STIFFNESS / total)
+    omega = wh / (1 - NU)
+    hub_damping = 0.02 * 2 * total * wh           # 2 % body damping
+    b = hub_damping / (2 * total)
+    needed_a = 4 * S**2 * wh**3 / (8 * I * total * NU * omega) / b
+    deutsch = needed_a * 2 * I
+    ours = edge(lambda c: growth(omega, lag_damping=c,
+                                 hub_damping=hub_damping) <= 0,
+                0.2 * deutsch, 5 * deutsch, tol=1e-6)
+    assert ours == pytest.approx(deutsch, rel=0.05)
+    # neither damping alone suffices
+    assert growth(omega, lag_damping=100 * deutsch) > 0
+    assert growth(omega, hub_damping=100 * hub_damping) > 0
+
+
+def test_coleman_equals_floquet_on_an_isotropic_rotor():
+    system = rotor(18.0, lag_damping=300.0, hub_damping=2.0e3,
+                   stiffness=(1.6e6, 1.1e6))
+    cm = [m.eigenvalue for m in coleman_modes(system)]
+    fm = np.array([m.eigenvalue for m in floquet_modes(system)])
+    assert len(cm) == len(fm)
+    scale = max(abs(s) for s in cm)
+    for s in cm:
+        assert np.abs(fm - s).min() < 1e-6 * scale
+
+
+@pytest.mark.parametrize("n_blades", [3, 4, 5])
+def test_reactionless_mode_only_for_even_n_and_free_of_the_hub(n_blades):
+    modes = coleman_modes(rotor(25.0, n_blades=n_blades, lag_damping=200.0))
+    names = [m.name for m in modes]
+    assert ("reactionless lag" in names) == (n_blades % 2 == 0)
+    # the collective and reactionless lag are the isolated blade's: the
+    # rotating-frame root of I s^2 + c s + e S Omega^2 (the hub not seen)
+    c, k = 200.0, OFFSET * S * 25.0**2
+    isolated = (-c + np.sqrt(complex(c**2 - 4 * I * k))) / (2 * I)
+    for mode in modes:
+        if mode.name in ("collective lag", "reactionless lag"):
+            assert mode.eigenvalue == pytest.approx(isolated, rel=1e-9)
+            assert np.abs(mode.shape[-2:]).max() < 1e-9 * np.abs(
+                mode.shape).max()
+
+
+def test_two_blades_and_dissimilar_blades_need_floquet():
+    with pytest.raises(InputError, match="Floquet"):
+        coleman_modes(rotor(20.0, n_blades=2))
+    with pytest.raises(InputError, match="Floquet"):
+        coleman_modes(rotor(20.0, dampers=[300.0, 300.0, 0.0, 300.0]))
+    # a two-bladed rotor on an isotropic hub: Floquet runs; the collective
+    # lag does not couple with the hub in any case
+    modes = floquet_modes(rotor(20.0, n_blades=2, lag_damping=200.0))
+    k = OFFSET * S * 20.0**2
+    isolated = (-200.0 + np.sqrt(complex(200.0**2 - 4 * I * k))) / (2 * I)
+    collective = [m for m in modes if m.name == "collective lag"]
+    assert collective and collective[0].eigenvalue == pytest.approx(
+        isolated, rel=1e-6)
+
+
+def test_sweep_names_tracks_and_ranges():
+    total = HUB_MASS + 4 * MASS
+    wh = math.sqrt(HUB_STIFFNESS / total)
+    omegas = np.linspace(10.0, 35.0, 26)
+    result = sweep(lambda om: rotor(om, lag_damping=50.0, hub_damping=500.0),
+                   omegas)
+    regressing = result.mode("regressing lag")
+    # far from the coincidence the regressing lag is at (1 - nu) Omega
+    assert abs(regressing[0].imag) == pytest.approx((1 - NU) * 10.0,
+                                                    rel=0.02)
+    (lo, hi), = result.unstable_ranges()
+    assert lo < wh / (1 - NU) < hi
+    data = result.to_dict()
+    assert data["unstable_omega_rad_s"] == [[lo, hi]]
+    assert len(data["max_real_part_per_s"]) == len(omegas)
