@@ -167,3 +167,80 @@ def test_sweep_names_tracks_and_ranges():
     data = result.to_dict()
     assert data["unstable_omega_rad_s"] == [[lo, hi]]
     assert len(data["max_real_part_per_s"]) == len(omegas)
+
+
+# -- the elastic blade on a lag hinge with a damper ---------------------------
+
+HINGE = """
+[attachment.hinge]
+root_end_m = 0.60
+damper = { c_nms_per_rad = %s }
+[config.Hinge]
+root = "joint"
+spring = "none"
+friction = false
+attachment = "hinge"
+"""
+
+
+def hinge_configuration(tmp_path, damper=800.0):
+    from rotorlag.inputs.configurations import load_configurations
+    path = tmp_path / "hinge.toml"
+    path.write_text(HINGE % damper)
+    return load_configurations(path)["Hinge"]
+
+
+def test_damper_field_is_checked(tmp_path):
+    from rotorlag.errors import BladeDataError
+    from rotorlag.inputs.configurations import load_configurations
+    path = tmp_path / "bad.toml"
+    path.write_text(HINGE.replace("c_nms_per_rad = %s", "c_nm = 3.0"))
+    with pytest.raises(BladeDataError, match="unknown field 'c_nm'"):
+        load_configurations(path)
+    path.write_text(HINGE % "-1.0")
+    with pytest.raises(BladeDataError, match="c_nms_per_rad"):
+        load_configurations(path)
+    path.write_text((HINGE % "1.0").replace('spring = "none"',
+                                            'spring = "nonlinear"'))
+    with pytest.raises(BladeDataError, match="no \\[spring\\] table"):
+        load_configurations(path)
+
+
+def test_stiff_blade_on_a_hinge_is_the_rigid_blade(tmp_path):
+    """The default blade without precone, flap, lag and torsion stiffness
+    times 1e4, on the attachment's hinge at 0.40 m with a damper: its multiblade modes
+    on a support equal those of the rigid blade of the same mass
+    distribution (first and second moment of the nodal masses, plus their
+    lag inertia, about the hinge)."""
+    from rotorlag.inputs.blade import default_blade
+    from rotorlag.model.build import build_model, pivot_of
+    from rotorlag.rotor.blades import elastic_blade
+    config = hinge_configuration(tmp_path, 800.0)
+    blade = default_blade()
+    t = blade.structure
+    stiff = blade.replace(precone=0.0, structure=t.replace(
+        flap_stiffness=t.flap_stiffness * 1e4,
+        edge_stiffness=t.edge_stiffness * 1e4,
+        torsion_stiffness=t.torsion_stiffness * 1e4))
+    omega = 44.4
+    model = build_model(stiff, config, omega, 0.0)
+    model.solve_static()
+    mesh, e = model.mesh, pivot_of(stiff, config)
+    arm = mesh.radii - e
+    first = float(np.sum(mesh.mass * arm))
+    inertia = float(np.sum(mesh.mass * arm**2 + mesh.inertia[:, 2, 2]))
+    elastic = elastic_blade(stiff, config, omega, 0.0, n_modes=3)
+    support = (np.eye(2) * 2000.0, np.eye(2) * 1.0e4,
+               np.diag([3.0e5, 4.0e5]))
+    rigid = rigid_lag_blade(elastic.blade_mass, first, inertia, e, omega,
+                            damping=800.0)
+    ours = {m.name: m.eigenvalue for m in coleman_modes(
+        RotorSystem([elastic] * 4, *support, omega))}
+    reference = {m.name: m.eigenvalue for m in coleman_modes(
+        RotorSystem([rigid] * 4, *support, omega))}
+    for name in ("regressing lag1", "advancing lag1", "collective lag1"):
+        s, r = ours[name], reference[name.rstrip("1")]
+        # measured: frequencies within 0.18 %, real parts within 1.7 %
+        # (the rigid reference leaves out the chordwise mass offsets)
+        assert abs(s.imag) == pytest.approx(abs(r.imag), rel=0.005)
+        assert s.real == pytest.approx(r.real, rel=0.025)

@@ -1,6 +1,7 @@
 """Joint torque of the root attachment model for
 ``ObjectConnectorTorsionalSpringDamper(springTorqueUserFunction=...)``:
-nonlinear spring plus Iwan friction (kernels in :mod:`rotorlag.physics.friction`).
+nonlinear spring plus Iwan friction (kernels in :mod:`rotorlag.physics.friction`)
+and a linear viscous damper on the joint's rate.
 """
 from __future__ import annotations
 
@@ -24,8 +25,9 @@ class JointTorque:
     backbone).
     """
 
-    def __init__(self, spring=None, friction=None, slip=None):
+    def __init__(self, spring=None, friction=None, slip=None, damper=0.0):
         self.spring = spring
+        self.damper = float(damper)
         self.friction = friction
         n = friction.n if friction is not None else 0
         self.slip = (np.asarray(friction.slip, float) if slip is None
@@ -57,7 +59,7 @@ class JointTorque:
     def __call__(self, mbs, t, itemNumber, rotation, angularVelocity,
                  stiffness, damping, offset):
         self.calls += 1
-        return self.torque(rotation)
+        return self.torque(rotation) + self.damper * angularVelocity
 
     def commit(self, angle):
         """Accept ``angle`` [rad]: advance the sliders, add their work."""

@@ -39,7 +39,8 @@ NAMES = ("Lin", "Lin2", "Mod", "ModNoFrict", "ModLinStiff")
 #: refused, naming the key and these).
 TABLES = ("attachment", "config", "provenance")
 ATTACHMENT_FIELDS = ("pivot_m", "root_end_m", "n_root_elements",
-                     "pivot_offset_m", "spring", "friction")
+                     "pivot_offset_m", "spring", "friction", "damper")
+DAMPER_FIELDS = ("c_nms_per_rad",)
 SPRING_FIELDS = ("k_soft", "k_stiff", "transition_deg", "width_deg",
                  "center_deg")
 FRICTION_FIELDS = ("k", "slip_nm", "mu", "lever_m")
@@ -94,6 +95,7 @@ class RootModel:
     friction_coefficients: tuple | None
     lever: float
     name: str = "default"
+    damper: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -107,6 +109,7 @@ class Configuration:
     spring: str = "nonlinear"
     friction: bool = True
     root_lag_factor: float | str = 1.0
+    damper: bool = True
     match_config: str | None = None
     match_collective: float = 0.0
     match_force: float | None = None
@@ -127,15 +130,27 @@ class Configuration:
         if not self.has_joint:
             return None
         rom = self.rom
+        where = f"{self.source}: config.{self.name}"
+        if self.spring != "none" and rom.spring is None:
+            raise BladeDataError(
+                f"{where}: spring = {self.spring!r} but attachment."
+                f"{rom.name} has no [spring] table (spring = 'none' for a "
+                f"hinge without one)")
+        if self.friction and rom.friction is None:
+            raise BladeDataError(
+                f"{where}: friction = true but attachment.{rom.name} has no "
+                f"[friction] table (friction = false)")
         spring = {"nonlinear": rom.spring,
-                  "linear_soft": rom.spring.linear_soft(),
+                  "linear_soft": (rom.spring.linear_soft()
+                                  if rom.spring is not None else None),
                   "none": None}[self.spring]
         friction = rom.friction if self.friction else None
         return Attachment(
             spring=spring, friction=friction,
             friction_coefficients=(rom.friction_coefficients
                                    if self.friction else None),
-            lever=rom.lever, locked=self.root == "locked")
+            lever=rom.lever, locked=self.root == "locked",
+            damper=rom.damper if self.damper else 0.0)
 
     def sliding(self):
         """The same configuration with friction removed (sliding tangent)."""
@@ -248,12 +263,20 @@ def _friction(f, where):
 
 def _root_model(table, where, rom_name="default"):
     _known(table, ATTACHMENT_FIELDS, where)
-    for name in ("spring", "friction"):
-        if not isinstance(table.get(name), dict):
-            raise BladeDataError(f"{where}: required table '{name}' is "
-                                 f"missing")
-    spring = _spring(table["spring"], where)
-    friction, mu, lever = _friction(table["friction"], where)
+    for name in ("spring", "friction", "damper"):
+        if name in table and not isinstance(table[name], dict):
+            raise BladeDataError(f"{where}: field '{name}' = "
+                                 f"{table[name]!r} should be a table")
+    spring = _spring(table["spring"], where) if "spring" in table else None
+    friction, mu, lever = (_friction(table["friction"], where)
+                           if "friction" in table else (None, None, 0.0))
+    damper = 0.0
+    if "damper" in table:
+        d = table["damper"]
+        _known(d, DAMPER_FIELDS, where + ".damper")
+        damper = _number(d, "c_nms_per_rad", where + ".damper")
+        _check(damper >= 0 and math.isfinite(damper), where + ".damper",
+               "c_nms_per_rad", damper, "must be zero or positive [N m s/rad]")
     pivot = (_number(table, "pivot_m", where) if "pivot_m" in table
              else None)
     rom = RootModel(pivot=pivot,
@@ -261,7 +284,8 @@ def _root_model(table, where, rom_name="default"):
                     n_root=_integer(table, "n_root_elements", where, 4),
                     pivot_offset=_number(table, "pivot_offset_m", where, 0.0),
                     spring=spring, friction=friction,
-                    friction_coefficients=mu, lever=lever, name=rom_name)
+                    friction_coefficients=mu, lever=lever, name=rom_name,
+                    damper=damper)
     _check(rom.root_end > 0, where, "root_end_m", rom.root_end,
            "must be positive [m]")
     if rom.pivot is not None:

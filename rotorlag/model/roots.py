@@ -255,7 +255,8 @@ class JointRoot(_PivotRoot):
         joint = model.mbs.AddObject(ObjectJointRevoluteZ(
             markerNumbers=[marker_ground, marker_node]))
         self.torque = JointTorque(att.spring, att.friction,
-                                  att.slip_torques(self.axial_force(model)))
+                                  att.slip_torques(self.axial_force(model)),
+                                  damper=att.damper)
         self.connector = model.mbs.AddObject(
             ObjectConnectorTorsionalSpringDamper(
                 markerNumbers=[marker_ground, marker_node],

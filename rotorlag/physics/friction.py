@@ -318,6 +318,11 @@ class Attachment:
         Lever arm of the friction forces about the pivot [m].
     locked : bool
         Joint locked (the sticking limit, paper Fig. 16 b).
+    damper : float
+        Linear viscous lag damper at the joint [N m s/rad] (the classical
+        rotor's; 0 without). A free joint with neither spring, friction
+        nor damper is an articulated lag hinge held by the centrifugal
+        force alone.
     """
 
     spring: object = None
@@ -325,6 +330,7 @@ class Attachment:
     friction_coefficients: tuple | None = None
     lever: float = 0.0
     locked: bool = False
+    damper: float = 0.0
 
     def __post_init__(self):
         mu = self.friction_coefficients
@@ -347,9 +353,10 @@ class Attachment:
                 raise FrictionParameterError(
                     f"lever = {self.lever} must be positive [m] with "
                     f"friction coefficients")
-        if self.spring is None and not self.locked and self.friction is None:
+        if not self.damper >= 0:
             raise FrictionParameterError(
-                "a free joint needs a spring or friction")
+                f"damper = {self.damper} must be zero or positive "
+                f"[N m s/rad]")
 
     def spring_soft_region(self):
         """The spring's soft-region bounds (lower, upper) [rad] (None:
