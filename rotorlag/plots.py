@@ -368,3 +368,59 @@ def plot_calibration(curves, spring, iwan, path=None, title=""):
         fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     return finish(fig, path), axes
+
+
+def plot_resonance(result, path=None):
+    """Ground resonance over rotor speed (:class:`rotorlag.rotor.resonance.
+    ResonanceResult`): above, the fixed-frame frequencies of the body
+    modes and of the fundamental lag's regressing (bold) and advancing
+    modes, the support's body frequencies (rotor mass included) dashed
+    and the speeds where the regressing lag meets one marked; below, the
+    real parts, the unstable speed ranges shaded in both."""
+    plt = pyplot()
+    fig, (top, low) = plt.subplots(2, 1, figsize=(8, 8), sharex=True)
+    omega = result.omega
+    shown = [(name, s) for name, s in zip(result.names, result.eigenvalues)
+             if name.startswith(("regressing lag1", "advancing lag1",
+                                 "body"))
+             or name in ("regressing lag", "advancing lag")]
+    for name, s in shown:
+        bold = name.startswith("regressing lag")
+        style = dict(lw=2.2 if bold else 1.0, label=name,
+                     ls="-" if bold or name.startswith("body") else ":")
+        top.plot(omega, np.abs(s.imag) / (2 * np.pi), **style)
+        low.plot(omega, s.real, **style)
+    if shown:
+        top.set_ylim(0, 1.15 * max(np.abs(s.imag).max() / (2 * np.pi)
+                                   for _, s in shown))
+    for i, f in enumerate(result.body_frequencies_hz):
+        top.axhline(f, color="0.4", ls="--", lw=0.8)
+        top.annotate(f"body {'xy'[i]} {f:.2f} Hz", (omega[0], f),
+                     xytext=(2, 2), textcoords="offset points", fontsize=8)
+        for name, s in shown:
+            if name.startswith("regressing lag"):
+                g = np.abs(s.imag) / (2 * np.pi) - f
+                for j in np.nonzero(np.sign(g[1:]) != np.sign(g[:-1]))[0]:
+                    w = omega[j] - g[j] * (omega[j + 1] - omega[j]) / (
+                        g[j + 1] - g[j])
+                    top.plot([w], [f], "kx", ms=9, mew=2)
+    for lo, hi in result.unstable_ranges():
+        for ax in (top, low):
+            ax.axvspan(lo, hi, color="tab:red", alpha=0.15, lw=0)
+    low.plot(omega, result.max_real_part, color="k", lw=0.8, ls="--",
+             label="largest of all")
+    low.axhline(0, color="0.5", lw=0.6)
+    info = result.info
+    top.set_title(f"ground resonance: {info.get('blade', '')} x "
+                  f"{info.get('number_of_blades', '')}, "
+                  f"{info.get('config', '')}, collective "
+                  f"{info.get('collective_deg', 0):.1f} deg, "
+                  f"{'hover' if info.get('aero') else 'in vacuo'}, "
+                  f"{result.method} (unstable shaded)", fontsize=9)
+    top.set_ylabel("fixed-frame frequency [Hz]")
+    low.set_ylabel("real part [1/s]")
+    low.set_xlabel("rotor speed $\\Omega$ [rad/s]")
+    top.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
+    low.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
+    fig.tight_layout()
+    return finish(fig, path), (top, low)

@@ -14,6 +14,7 @@ from scipy.optimize import linear_sum_assignment
 
 from rotorlag.physics.linear import one_blas_thread
 from rotorlag.rotor.stability import coleman_modes, floquet_modes
+from rotorlag.rotor.system import RotorSystem
 
 METHODS = ("coleman", "floquet")
 
@@ -80,6 +81,12 @@ class ResonanceResult:
     def to_json(self, **kwargs):
         return json.dumps(self.to_dict(), **kwargs)
 
+    def plot(self, path=None):
+        """Fixed-frame frequencies and real parts over rotor speed; see
+        :func:`rotorlag.plots.plot_resonance`."""
+        from rotorlag.plots import plot_resonance
+        return plot_resonance(self, path)
+
 
 def _zero(w0, w1, r0, r1):
     return float(w0 + (w1 - w0) * r0 / (r0 - r1)) if r0 != r1 else float(w0)
@@ -122,11 +129,14 @@ def sweep(systems, omegas, method="coleman", n_modes=None, progress=None):
         candidates = per_speed[j]
         mac = np.array([[_mac(a.shape, b.shape, weights)
                          for b in candidates] for a in tracked])
-        # a small preference for the nearest eigenvalue breaks MAC ties of
-        # degenerate pairs (collective and reactionless)
+        # MAC alone cannot tell the regressing from the advancing mode of
+        # the same blade mode (both whirl alike in multiblade coordinates
+        # when nu < 1), nor collective from reactionless when degenerate:
+        # the eigenvalue's relative change from the last speed counts too
         distance = np.array([[abs(a.eigenvalue - b.eigenvalue)
+                              / max(abs(a.eigenvalue), 1e-300)
                               for b in candidates] for a in tracked])
-        cost = -mac + 1e-3 * distance / max(distance.max(), 1e-300)
+        cost = 1.0 - mac + distance
         rows, cols = linear_sum_assignment(cost)
         order = [None] * count
         for r, c in zip(rows, cols):
@@ -145,3 +155,60 @@ def _unique_names(names):
         out.append(name if names.count(name) == 1 else
                    f"{name} #{seen[name]}")
     return out
+
+
+def rotor_resonance(blade, config, support, omegas, collective=0.0,
+                    aero=True, dampers_off=(), method="coleman",
+                    n_elements=9, n_modes=None, progress=None):
+    """Ground resonance of ``blade``'s rotor (its ``number_of_blades``) in
+    ``config`` on ``support`` (:class:`rotorlag.inputs.support.Support`)
+    over ``omegas`` [rad/s] at ``collective`` [rad]: each blade linearized
+    about its hover trim at each speed (``aero``; in vacuo about its
+    static equilibrium otherwise) and reduced (:mod:`rotorlag.rotor.
+    blades`). ``dampers_off``: the blade numbers (1..N) whose lag damper is
+    inoperative (Floquet then). A friction configuration is linearized
+    with its sliders stuck, the limit of vanishing amplitude (no friction
+    damping). Returns a :class:`ResonanceResult`."""
+    from rotorlag.analysis.lin2 import resolved
+    from rotorlag.errors import InputError
+    from rotorlag.physics.aero import AeroSettings
+    from rotorlag.rotor.blades import N_MODES, elastic_blade
+    n_blades = blade.number_of_blades
+    for k in dampers_off:
+        if not 1 <= k <= n_blades:
+            raise InputError.of("dampers_off", k, f"blade numbers run from "
+                                f"1 to {n_blades}")
+    if dampers_off and not (config.has_joint and config.rom.damper > 0):
+        raise InputError.of("dampers_off", list(dampers_off),
+                            f"configuration '{config.name}' has no lag "
+                            f"damper to switch off")
+    config = resolved(blade, config, n_elements)
+    air = AeroSettings() if aero and blade.aero is not None else None
+    matrices = support.matrices()
+
+    def system(omega):
+        on = elastic_blade(blade, config, omega, collective, air,
+                           n_elements, n_modes or N_MODES)
+        off = None
+        if dampers_off:
+            import dataclasses
+            off = elastic_blade(blade, dataclasses.replace(config,
+                                                           damper=False),
+                                omega, collective, air, n_elements,
+                                n_modes or N_MODES)
+        blades = [off if k + 1 in dampers_off else on
+                  for k in range(n_blades)]
+        return RotorSystem(blades, matrices[0], matrices[1], matrices[2],
+                           omega)
+
+    result = sweep(system, omegas, method, progress=progress)
+    result.body_frequencies_hz = support.frequencies_hz(
+        n_blades * system(omegas[0]).blades[0].blade_mass)
+    result.info = {"config": config.name, "blade": blade.name,
+                   "number_of_blades": n_blades,
+                   "collective_deg": math.degrees(collective),
+                   "aero": air is not None,
+                   "dampers_off": list(dampers_off),
+                   "support": support.to_dict(),
+                   "body_frequencies_hz": list(result.body_frequencies_hz)}
+    return result
