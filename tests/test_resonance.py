@@ -90,21 +90,25 @@ def test_instability_zone_edges_match_coleman_and_feingold():
 
 
 def test_zone_closes_with_the_damping_deutsch_asks():
-    """Deutsch's criterion at the coincidence (small damping and
-    coupling; derivation in docs/resonance.md): with a = c / (2 I) and
-    b = C / (2 M_t), stable when ``a b >= N S^2 w_r^3 / (8 I M_t w0)``,
-    w_r = (1 - nu) Omega = wh the coincidence frequency, w0 = nu Omega."""
+    """Deutsch's criterion at the coincidence w_r = (1 - nu) Omega = wh:
+    with the lag damper c (rotating frame) and the hub damper C the
+    characteristic equation of the whirl e^{i w t},
+    ``[I (w0^2 - (w - Omega)^2) + i c (w - Omega)] [K - M_t w^2 + i C w]
+    = (N/2) S^2 w^4``, has the neutral root w = wh exactly when
+    ``c C = N S^2 wh^3 / (2 w0)``, w0 = nu Omega (the blade factor is then
+    -i c w0, the hub's i C wh): the damping product Deutsch asks. The code
+    must find that lag damping by bisection (5 % required; it agrees to
+    the bisection's tolerance)."""
     total = HUB_MASS + 4 * MASS
     wh = math.sqrt(HUB_STIFFNESS / total)
     omega = wh / (1 - NU)
     hub_damping = 0.02 * 2 * total * wh           # 2 % body damping
-    b = hub_damping / (2 * total)
-    needed_a = 4 * S**2 * wh**3 / (8 * I * total * NU * omega) / b
-    deutsch = needed_a * 2 * I
+    deutsch = 4 * S**2 * wh**3 / (2 * NU * omega) / hub_damping
     ours = edge(lambda c: growth(omega, lag_damping=c,
                                  hub_damping=hub_damping) <= 0,
                 0.2 * deutsch, 5 * deutsch, tol=1e-6)
     assert ours == pytest.approx(deutsch, rel=0.05)
+    assert ours == pytest.approx(deutsch, rel=1e-5)
     # neither damping alone suffices
     assert growth(omega, lag_damping=100 * deutsch) > 0
     assert growth(omega, hub_damping=100 * hub_damping) > 0
