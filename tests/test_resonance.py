@@ -248,3 +248,77 @@ def test_stiff_blade_on_a_hinge_is_the_rigid_blade(tmp_path):
         # (the rigid reference leaves out the chordwise mass offsets)
         assert abs(s.imag) == pytest.approx(abs(r.imag), rel=0.005)
         assert s.real == pytest.approx(r.real, rel=0.025)
+
+
+# -- the elastic default rotor, the command line ---------------------------
+
+def test_default_rotor_coleman_equals_floquet_with_airloads():
+    """The default rotor (4 elastic blades, Lin, hover trim at 8 deg) on
+    the shipped skid gear at its nominal speed: the two methods on the
+    same periodic system, 1e-6 of the largest eigenvalue; the regressing
+    lag1 sits at (1 - nu) Omega of the single blade's lag1 (the coupling
+    moves it by less than 3 % this far from the coincidences)."""
+    from rotorlag.inputs.blade import default_blade
+    from rotorlag.inputs.configurations import get_configuration
+    from rotorlag.inputs.support import load_support
+    from rotorlag.physics.aero import AeroSettings
+    from rotorlag.rotor.blades import elastic_blade
+    blade, omega = default_blade(), 30.0
+    one = elastic_blade(blade, get_configuration("Lin"), omega,
+                        math.radians(8.0), AeroSettings())
+    support = load_support("skid")
+    system = RotorSystem([one] * 4, *support.matrices(), omega)
+    cm = coleman_modes(system)
+    fm = np.array([m.eigenvalue for m in floquet_modes(system)])
+    scale = max(abs(m.eigenvalue) for m in cm)
+    for m in cm:
+        if abs(m.eigenvalue) < 0.3 * scale:      # the harmonics resolved
+            assert np.abs(fm - m.eigenvalue).min() < 1e-6 * scale
+    n = one.size
+    a = np.block([[np.zeros((n, n)), np.eye(n)],
+                  [-np.linalg.solve(one.mass, one.stiffness),
+                   -np.linalg.solve(one.mass, one.damping)]])
+    s = np.linalg.eigvals(a)
+    lag1 = s[np.argmin(np.abs(s.imag - 2 * math.pi * 3.87)
+                       + 1e9 * (s.imag <= 0))]
+    regressing = next(m for m in cm if m.name == "regressing lag1")
+    assert abs(regressing.eigenvalue.imag) == pytest.approx(
+        abs(omega - lag1.imag), rel=0.03)
+
+
+def test_resonance_command(capsys, tmp_path):
+    import json
+
+    from rotorlag.cli import main
+    assert main(["resonance", "--support", "skid", "--omega", "36,46",
+                 "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["method"] == "coleman" and data["omega_rad_s"] == [36, 46]
+    names = [m["name"] for m in data["modes"]]
+    assert "regressing lag1" in names and "body x" in names
+    # measured: stable at 36 rad/s, unstable at 46 rad/s (the skid gear's
+    # y coincidence) for the clamped default rotor at 8 deg
+    assert data["max_real_part_per_s"][0] < 0 < data["max_real_part_per_s"][1]
+    assert data["support"]["name"].startswith("representative skid")
+    bad = tmp_path / "s.toml"
+    bad.write_text("[support]\nmass_kg = [1.0]\nstiffness_n_per_m = [1, 2]\n")
+    assert main(["resonance", "--support", str(bad)]) == 2
+    assert "field 'mass_kg'" in capsys.readouterr().err
+    bad.write_text("[support]\nmass = [1.0, 2.0]\n")
+    assert main(["resonance", "--support", str(bad)]) == 2
+    assert "unknown field 'mass'" in capsys.readouterr().err
+    assert main(["resonance", "--support", "skid", "--omega", "0,10"]) == 2
+    assert main(["resonance", "--support", "skid", "--dampers-off", "2"]) == 2
+    assert "no lag damper" in capsys.readouterr().err
+
+
+def test_inoperative_damper_by_floquet(tmp_path):
+    """The stiff-hinged rigid-blade rotor of 4 with one damper off: Floquet
+    runs (Coleman is refused) and the least-damped mode is less damped
+    than with all four dampers (measured)."""
+    damped = rotor(22.0, lag_damping=3000.0, hub_damping=5.0e3)
+    one_off = rotor(22.0, dampers=[0.0, 3000.0, 3000.0, 3000.0],
+                    hub_damping=5.0e3)
+    worst = max(m.eigenvalue.real for m in floquet_modes(damped))
+    worst_off = max(m.eigenvalue.real for m in floquet_modes(one_off))
+    assert worst < 0 and worst_off > worst

@@ -1,5 +1,6 @@
 """Command line: ``rotorlag blade``, ``campbell``, ``trim``,
-``hysteresis``, ``backbone``, ``release``, ``calibrate`` and ``study``.
+``hysteresis``, ``backbone``, ``release``, ``calibrate``, ``study`` and
+``resonance``.
 
 Degrees and per-rev appear only here, at the edge; the package works in SI.
 
@@ -24,7 +25,7 @@ from rotorlag.errors import InputError
 #: The commands in the order of ``rotorlag --help``; a new command is a
 #: module of this package and its name here.
 COMMANDS = ("blade", "campbell", "trim", "hysteresis", "backbone", "release",
-            "calibrate", "study")
+            "calibrate", "study", "resonance")
 
 #: Function arguments whose command-line option is not ``--`` + the name.
 OPTIONS = {"collectives_deg": "--collective", "forces_n": "--force",

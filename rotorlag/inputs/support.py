@@ -20,13 +20,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
 from rotorlag.errors import BladeDataError
-from rotorlag.inputs.files import read_toml
+from rotorlag.inputs.files import DATA, read_toml
 
 FIELDS = ("name", "mass_kg", "stiffness_n_per_m", "damping_n_s_per_m")
+
+#: Supports shipped with the package, by name (``--support skid``).
+SHIPPED = {"skid": "support_skid.toml"}
 
 
 @dataclass(frozen=True)
@@ -85,8 +89,11 @@ def _pair(table, key, where, default=None):
 
 
 def load_support(path):
-    """The :class:`Support` of a TOML file; a missing, misspelt or bad
-    field gives a :class:`BladeDataError` naming the file and field."""
+    """The :class:`Support` of a TOML file or of a shipped support's name
+    (:data:`SHIPPED`); a missing, misspelt or bad field gives a
+    :class:`BladeDataError` naming the file and field."""
+    if str(path) in SHIPPED and not Path(path).exists():
+        path = DATA / SHIPPED[str(path)]
     doc = read_toml(path)
     where = str(path)
     unknown = [k for k in doc if k != "support"]

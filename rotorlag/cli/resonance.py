@@ -1,0 +1,101 @@
+"""``rotorlag resonance``: ground resonance of the rotor on its support."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from rotorlag.cli.common import (UsageError, model_arguments, parse_list,
+                                 parse_sequence, warn_foreign_blade)
+from rotorlag.inputs.blade_file import load_blade
+
+
+def add_parser(sub):
+    p = sub.add_parser("resonance", help="ground resonance: the N-bladed "
+                       "rotor on its support, by multiblade coordinates or "
+                       "Floquet theory")
+    p.add_argument("--support", required=True, metavar="FILE",
+                   help="support TOML ([support] mass_kg, stiffness_n_per_m, "
+                        "damping_n_s_per_m), or the shipped 'skid' "
+                        "(illustrative; docs/resonance.md)")
+    model_arguments(p, "Lin", "configuration name (default Lin)")
+    p.add_argument("--omega", metavar="LIST|START:STOP:COUNT",
+                   help="rotor speeds [rad/s] (default 33 speeds from 0.4 "
+                        "to 1.2 times the nominal)")
+    p.add_argument("--collective", type=float, default=8.0,
+                   help="collective pitch [deg] (default 8)")
+    p.add_argument("--no-aero", action="store_true",
+                   help="in vacuo (default: airloads about the hover trim)")
+    p.add_argument("--dampers-off", metavar="LIST",
+                   help="blade numbers (1..N) whose lag damper is "
+                        "inoperative, e.g. 1,3 (Floquet)")
+    p.add_argument("--method", choices=("coleman", "floquet"),
+                   help="coleman (isotropic rotors of 3 or more blades, the "
+                        "default there) or floquet (the default otherwise)")
+    p.add_argument("--modes", type=int, default=6,
+                   help="blade modes kept per blade (default 6)")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--plot", metavar="FILE",
+                   help="fixed-frame frequencies and real parts over speed")
+    return p
+
+
+def run(args):
+    from rotorlag.analysis.release import check_collective_deg
+    from rotorlag.inputs.configurations import get_configuration
+    from rotorlag.inputs.support import load_support
+    from rotorlag.rotor.resonance import rotor_resonance
+    blade = load_blade(args.blade)
+    support = load_support(args.support)
+    check_collective_deg(args.collective)
+    config = get_configuration(args.config, args.configs)
+    warn_foreign_blade(blade, [config], args.configs)
+    if args.omega is None:
+        omegas = np.linspace(0.4, 1.2, 33) * blade.rotor_speed
+    else:
+        omegas = np.asarray(parse_sequence(args.omega, "--omega", "rad/s"))
+    if not np.all(np.isfinite(omegas)) or omegas.min() <= 0:
+        raise UsageError(f"--omega {args.omega}: the rotor speeds must be "
+                         f"positive [rad/s]")
+    if not 1 <= args.modes <= 20:
+        raise UsageError(f"--modes {args.modes}: keep 1 to 20 blade modes")
+    off = ([int(v) for v in parse_list(args.dampers_off, "--dampers-off")]
+           if args.dampers_off else [])
+    method = args.method or ("coleman" if blade.number_of_blades >= 3
+                             and not off else "floquet")
+    result = rotor_resonance(blade, config, support, omegas,
+                             math.radians(args.collective),
+                             aero=not args.no_aero, dampers_off=off,
+                             method=method, n_elements=args.elements,
+                             n_modes=args.modes)
+    if args.plot:
+        result.plot(args.plot)
+    if args.json:
+        print(result.to_json())
+        return 0
+    info = result.info
+    fx, fy = result.body_frequencies_hz
+    print(f"ground resonance of {blade.name} x {info['number_of_blades']} "
+          f"({config.name}) on {support.name}, collective "
+          f"{args.collective:g} deg, {'hover' if info['aero'] else 'in vacuo'}"
+          f", {method}" + (f", dampers off on blades {off}" if off else ""))
+    print(f"  body frequencies with the rotor's mass: x {fx:.3f} Hz, "
+          f"y {fy:.3f} Hz")
+    lag = next((n for n in result.names if n.startswith("regressing lag")),
+               None)
+    print("  omega [rad/s]  " + (f"{lag} [Hz]  real part [1/s]  "
+                                 if lag else "") + "largest real part [1/s]")
+    for i, om in enumerate(result.omega):
+        row = f"  {om:12.3f}  "
+        if lag:
+            s = result.mode(lag)[i]
+            row += f"{abs(s.imag) / (2 * math.pi):12.4f}  {s.real:15.4f}  "
+        r = result.max_real_part[i]
+        print(row + f"{r:12.4f}" + ("  (unstable)" if r > 0 else ""))
+    ranges = result.unstable_ranges()
+    end = result.omega[-1]
+    print("  unstable: " + (", ".join(
+        f"{lo:.2f} to {hi:.2f} rad/s" + (" (the end of the range)"
+                                         if hi == end else "")
+        for lo, hi in ranges) if ranges else "nowhere in the speed range"))
+    return 0
