@@ -148,15 +148,36 @@ def test_every_analysis_takes_the_same_lag_mode(blade, trimmed):
         assert 0.3 < row[kind]["frequency_per_rev"] < 1.0
 
 
-def test_release_identifies_the_picked_lag_mode(blade):
+@pytest.fixture(scope="module")
+def lin_release(blade):
+    from rotorlag.inputs.configurations import load_configurations
+    return release_test(blade, load_configurations()["Lin"], THETA, 500.0)
+
+
+def test_release_identifies_the_picked_lag_mode(lin_release):
     """The release test of Lin runs over three periods of the lag mode
     (before, the record was cut to lag2's period and the identification
     found no oscillation) and identifies the linearized frequency (the
     time domain, an independent number) within 1 %."""
-    from rotorlag.inputs.configurations import load_configurations
-    config = load_configurations()["Lin"]
-    result = release_test(blade, config, THETA, 500.0)
+    result = lin_release
     linear = result.linearized["frequency_hz"]
-    assert linear * 2 * math.pi / blade.rotor_speed < 1.0
+    assert linear * 2 * math.pi / result.trim["rotor_speed_rad_s"] < 1.0
     assert result.identified["fit"]["frequency_hz"] == pytest.approx(
         linear, rel=1e-2)
+
+
+def test_release_cautions_on_this_blade_and_none_on_the_default(
+        lin_release):
+    """The soft, flap-coupled lag mode of this blade: the airloads take
+    more energy than the tip force put in (measured 52 J against 18 J at
+    12 deg / 500 N), and the release says so; the default blade's Lin at
+    8 deg / 150 N gives no caution."""
+    from rotorlag.inputs.blade import default_blade
+    from rotorlag.inputs.configurations import load_configurations
+    config = load_configurations()["Lin"]
+    result = lin_release
+    cautions = result.cautions()
+    assert any(c.startswith("the airloads took") for c in cautions)
+    assert result.to_dict()["cautions"] == cautions
+    default = release_test(default_blade(), config, math.radians(8.0), 150.0)
+    assert default.cautions() == []

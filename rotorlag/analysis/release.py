@@ -151,6 +151,11 @@ def check_steps(steps_per_period, option="steps_per_period"):
                             _steps_cost(steps_per_period))
 
 
+#: A linearized lag damping ratio above which the release test's three
+#: periods hold little of the lag mode (:meth:`ReleaseResult.cautions`).
+HEAVY_DAMPING = 0.2
+
+
 @dataclass
 class ReleaseResult:
     """Signals and identified values of one release test."""
@@ -257,6 +262,37 @@ class ReleaseResult:
                                                   & (angle < high)))
         return out
 
+    def cautions(self):
+        """What a reader of the identified numbers must know, as sentences
+        (none on the default rotor's grid): the two estimators disagreeing
+        (by more than a quarter of the larger and 0.01), a linearized lag
+        mode so damped that three periods hold little of it (above
+        :data:`HEAVY_DAMPING`), airloads that took more energy than the tip
+        force put in (they exchange energy through the coupled flap and
+        torsion motion as well as damping it, so the shares of the
+        dissipated energy are no damping budget)."""
+        out = []
+        zeta = self.identified["damping_ratio"]
+        fit = self.identified["fit"]["damping_ratio"]
+        if abs(zeta - fit) > max(0.25 * max(abs(zeta), abs(fit)), 0.01):
+            out.append(f"the log decrement (zeta {zeta:.3f}) and the "
+                       f"damped-sine fit ({fit:.3f}) disagree: the motion "
+                       f"is no single decaying sine over the window; trust "
+                       f"neither alone")
+        lin = self.linearized.get("damping_ratio")
+        if lin is not None and lin > HEAVY_DAMPING:
+            out.append(f"the linearized lag mode is damped {lin:.2f}: it "
+                       f"decays within about a period, and what the window "
+                       f"holds later is mostly other modes")
+        dissipated = self.energy_balance.get("dissipated_j", {})
+        aero = dissipated.get("aerodynamic", 0.0)
+        if self.potential_energy > 0 and aero > self.potential_energy:
+            out.append(f"the airloads took {aero:.3g} J, more than the "
+                       f"{self.potential_energy:.3g} J the tip force put "
+                       f"in: they exchange energy with the coupled flap and "
+                       f"torsion motion besides damping it")
+        return out
+
     def to_dict(self):
         f = self.identified["frequency_hz"]
         speed = self.trim.get("rotor_speed_rad_s")
@@ -295,6 +331,7 @@ class ReleaseResult:
             "sticking_share": (float(self.sticking.all(axis=1).mean())
                                if self.sticking is not None else None),
             **self.window_motion(),
+            "cautions": self.cautions(),
             "period_s": self.period, "step_s": self.step,
             "window_s": self.window,
             "simulated_time_s": float(self.time[-1]),

@@ -112,4 +112,6 @@ def run(args):
           f" over {args.periods:g} periods{decay}; "
           f"{data['simulated_time_s']:.3f} s simulated in "
           f"{data['wall_time_s']:.2f} s")
+    for caution in data["cautions"]:
+        print(f"  caution: {caution}")
     return 0
