@@ -619,3 +619,31 @@ def test_fig16_and_trajectory_figures_written(tmp_path):
                       tmp_path / "fig17_18.png")
     for name in ("fig16.png", "fig17_18.png"):
         assert (tmp_path / name).stat().st_size > 1000
+
+
+def test_a_failed_force_sweep_backbone_is_said_not_dropped(monkeypatch):
+    """sweep_backbones leaves out a backbone that fails, with a warning
+    naming the configuration, the collective and the reason."""
+    import numpy as np
+
+    import rotorlag.analysis.backbone as bb
+    from rotorlag.inputs.configurations import load_configurations
+    from rotorlag.report import writers
+
+    class Curves:
+        def configs(self):
+            return ["Mod"]
+
+        def collectives(self, force, names):
+            return [13.0]
+
+        def over_force(self, name, deg, column):
+            return np.array([150.0, 300, 500, 700]), np.full(4, 0.02)
+
+    def fails(*args, **kwargs):
+        raise RuntimeError("no equilibrium at 1 m")
+    monkeypatch.setattr(bb, "backbone", fails)
+    configs = {"Mod": load_configurations()["Mod"]}
+    with pytest.warns(UserWarning, match="backbone of Mod at 13 deg failed "
+                                         "\\(no equilibrium at 1 m\\)"):
+        assert writers.sweep_backbones(None, configs, Curves()) == {}

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import math
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -158,7 +159,7 @@ def sweep_backbones(blade, configurations, curves, folder=None):
     swept collectives, at each release's initial tip lead amplitude (half
     its peak-to-peak lead over the window): {(config, collective):
     (forces, damping ratios)}; a configuration whose backbone fails is left
-    out (the figure goes on). With ``folder`` each backbone is kept there
+    out with a warning that says why (the figure goes on). With ``folder`` each backbone is kept there
     (:func:`rotorlag.report.runs.stored`)."""
     from rotorlag.analysis.backbone import backbone
     out = {}
@@ -176,7 +177,11 @@ def sweep_backbones(blade, configurations, curves, folder=None):
                      "amplitudes": ranges / 2},
                     lambda: backbone(blade, config, math.radians(deg),
                                      ranges / 2).damping_ratio)
-            except Exception:             # noqa: BLE001 (a figure's line)
+            except Exception as err:      # noqa: BLE001 (a figure's line)
+                warnings.warn(f"force_sweep.png: the describing-function "
+                              f"backbone of {name} at {deg:g} deg failed "
+                              f"({err}); its dashed line is left out",
+                              stacklevel=2)
                 continue
             out[(name, deg)] = (forces, np.asarray(damping))
     return out
