@@ -94,17 +94,39 @@ def translation_of(model, size):
     return t
 
 
+class Linearizer:
+    """The :class:`BladeLinear` of ``config`` on ``blade`` at
+    ``collective`` [rad] at any rotor speed (:meth:`at`), trimmed in hover
+    with ``aero`` (:class:`rotorlag.physics.aero.AeroSettings`; None: in
+    vacuo, about the static equilibrium). One model (and one without
+    airloads) serves every speed: :meth:`at` sets the speed and trims from
+    the last speed's state."""
+
+    def __init__(self, blade, config, collective, aero=None, n_elements=9,
+                 n_modes=N_MODES):
+        self.blade, self.collective, self.n_modes = blade, collective, n_modes
+        self.aero = aero
+        self.model = build_model(blade, config, None, collective, n_elements,
+                                 aero=aero)
+        self.vacuum = (build_model(blade, config, None, collective,
+                                   n_elements) if aero is not None else None)
+
+    def at(self, rotor_speed):
+        model = self.model
+        model.set_rotor_speed(rotor_speed)
+        if self.vacuum is not None:
+            self.vacuum.set_rotor_speed(rotor_speed)
+        if self.aero is None:
+            model.solve_static()
+        else:
+            hover_trim(self.blade, self.collective, model=model)
+        return linearized_blade(model, self.vacuum, self.n_modes)
+
+
 def elastic_blade(blade, config, rotor_speed, collective, aero=None,
                   n_elements=9, n_modes=N_MODES):
     """The :class:`BladeLinear` of ``config`` on ``blade`` at
-    ``rotor_speed`` [rad/s] and ``collective`` [rad], trimmed in hover
-    with ``aero`` (:class:`rotorlag.physics.aero.AeroSettings`; None: in
-    vacuo, about the static equilibrium)."""
-    model = build_model(blade, config, rotor_speed, collective, n_elements,
-                        aero=aero)
-    if aero is None:
-        model.solve_static()
-        return linearized_blade(model, None, n_modes)
-    hover_trim(blade, collective, model=model)
-    vacuum = build_model(blade, config, rotor_speed, collective, n_elements)
-    return linearized_blade(model, vacuum, n_modes)
+    ``rotor_speed`` [rad/s] and ``collective`` [rad] (:class:`Linearizer`
+    at one speed)."""
+    return Linearizer(blade, config, collective, aero, n_elements,
+                      n_modes).at(rotor_speed)

@@ -5,6 +5,7 @@ part of all eigenvalues and the speed ranges where it is positive.
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from dataclasses import dataclass, field
@@ -172,7 +173,7 @@ def rotor_resonance(blade, config, support, omegas, collective=0.0,
     from rotorlag.analysis.lin2 import resolved
     from rotorlag.errors import InputError
     from rotorlag.physics.aero import AeroSettings
-    from rotorlag.rotor.blades import N_MODES, elastic_blade
+    from rotorlag.rotor.blades import N_MODES, Linearizer
     n_blades = blade.number_of_blades
     for k in dampers_off:
         if not 1 <= k <= n_blades:
@@ -185,25 +186,25 @@ def rotor_resonance(blade, config, support, omegas, collective=0.0,
     config = resolved(blade, config, n_elements)
     air = AeroSettings() if aero and blade.aero is not None else None
     matrices = support.matrices()
+    count = n_modes or N_MODES
+    on = Linearizer(blade, config, collective, air, n_elements, count)
+    off = (Linearizer(blade, dataclasses.replace(config, damper=False),
+                      collective, air, n_elements, count)
+           if dampers_off else None)
+    blade_mass = []
 
     def system(omega):
-        on = elastic_blade(blade, config, omega, collective, air,
-                           n_elements, n_modes or N_MODES)
-        off = None
-        if dampers_off:
-            import dataclasses
-            off = elastic_blade(blade, dataclasses.replace(config,
-                                                           damper=False),
-                                omega, collective, air, n_elements,
-                                n_modes or N_MODES)
-        blades = [off if k + 1 in dampers_off else on
+        damped = on.at(omega)
+        undamped = off.at(omega) if off is not None else None
+        blade_mass.append(damped.blade_mass)
+        blades = [undamped if k + 1 in dampers_off else damped
                   for k in range(n_blades)]
         return RotorSystem(blades, matrices[0], matrices[1], matrices[2],
                            omega)
 
     result = sweep(system, omegas, method, progress=progress)
     result.body_frequencies_hz = support.frequencies_hz(
-        n_blades * system(omegas[0]).blades[0].blade_mass)
+        n_blades * blade_mass[0])
     result.info = {"config": config.name, "blade": blade.name,
                    "number_of_blades": n_blades,
                    "collective_deg": math.degrees(collective),
