@@ -235,3 +235,22 @@ def test_notebook_study_and_report_physics(executed):
     counts = ast.literal_eval(report.splitlines()[0])
     from rotorlag.report.findings import FINDINGS
     assert sum(counts.values()) == len(FINDINGS)
+
+
+def test_notebook_ground_resonance_physics(executed):
+    """Notebook 08: the classical rotor's zone edges equal Coleman and
+    Feingold's closed form (5 printed digits), Deutsch's damping product
+    separates growth from decay, and the default rotor's Lin is unstable
+    around the skid gear's coincidences near its nominal speed."""
+    text = "".join(printed(executed["08_ground_resonance.ipynb"]))
+    for side in ("lower", "upper"):
+        exact, ours = map(float, re.search(
+            side + r" edge: closed form (\S+) rad/s, rotorlag (\S+) rad/s",
+            text).groups())
+        assert ours == pytest.approx(exact, rel=1e-6)
+    low, high = (float(x) for x in re.findall(
+        r"Deutsch's \d+ N m s/rad: largest real part (\S+) 1/s", text))
+    assert low > 0 > high
+    lo, hi = map(float, re.search(r"Lin\s+.*unstable (\S+)-(\S+) rad/s",
+                                  text).groups())
+    assert lo < 44.4 < hi

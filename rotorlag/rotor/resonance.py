@@ -19,6 +19,10 @@ from rotorlag.rotor.system import RotorSystem
 
 METHODS = ("coleman", "floquet")
 
+#: Real parts smaller than this share of the largest eigenvalue's modulus
+#: are round-off (:func:`sweep`).
+ROUND_OFF = 1e-9
+
 
 def _mac(a, b, weight):
     num = np.abs(a.conj() @ (weight * b))**2
@@ -115,7 +119,13 @@ def sweep(systems, omegas, method="coleman", n_modes=None, progress=None):
         system = systems(om)
         modes = modes_at(system, method)
         weights = system.multiblade_weight()
-        max_real.append(max(m.eigenvalue.real for m in modes))
+        # real parts within round-off of zero (1e-9 of the largest
+        # eigenvalue: an undamped rotor's) count as zero, neither stable
+        # nor unstable
+        scale = max(abs(m.eigenvalue) for m in modes)
+        largest = max(m.eigenvalue.real for m in modes)
+        max_real.append(0.0 if abs(largest) < ROUND_OFF * scale
+                        else largest)
         per_speed.append([m for m in modes if m.eigenvalue.imag > 0])
         if progress is not None:
             progress(i + 1, len(omegas))
