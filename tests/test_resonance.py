@@ -322,3 +322,35 @@ def test_inoperative_damper_by_floquet(tmp_path):
     worst = max(m.eigenvalue.real for m in floquet_modes(damped))
     worst_off = max(m.eigenvalue.real for m in floquet_modes(one_off))
     assert worst < 0 and worst_off > worst
+
+
+@pytest.mark.parametrize("text, message", [
+    ("[gear]\nmass_kg = [1.0, 2.0]\n", "expected one table \\[support\\] "
+                                        "\\(unknown table 'gear'\\)"),
+    ("[support]\nstiffness_n_per_m = [1.0, 2.0]\n",
+     "\\[support\\] needs field 'mass_kg'"),
+    ("[support]\nmass_kg = [1.0, -2.0]\nstiffness_n_per_m = [1.0, 2.0]\n",
+     "field 'mass_kg' = \\[1.0, -2.0\\]: each must be finite and positive"),
+    ("[support]\nmass_kg = [1.0, 2.0]\nstiffness_n_per_m = [1.0, nan]\n",
+     "field 'stiffness_n_per_m'"),
+    ("[support]\nmass_kg = [1.0, 2.0]\nstiffness_n_per_m = [1.0, 2.0]\n"
+     "damping_n_s_per_m = \"none\"\n", "field 'damping_n_s_per_m' = 'none'"),
+    ("[support]\nmass_kg = [1.0, 2.0]\nstiffness_n_per_m = [1.0, 2.0]\n"
+     "name = 3\n", "field 'name' = 3 should be a string"),
+])
+def test_bad_support_files_name_file_and_field(tmp_path, text, message):
+    from rotorlag.errors import BladeDataError
+    from rotorlag.inputs.support import load_support
+    path = tmp_path / "gear.toml"
+    path.write_text(text)
+    with pytest.raises(BladeDataError, match=str(path) + ": " + message):
+        load_support(path)
+
+
+def test_shipped_support_body_frequencies():
+    """The skid gear's stated body frequencies (its header): 2.0 Hz in x
+    and 2.5 Hz in y with the default rotor's four 25.4 kg blades."""
+    from rotorlag.inputs.support import load_support
+    fx, fy = load_support("skid").frequencies_hz(4 * 25.38)
+    assert fx == pytest.approx(math.sqrt(3.0e5 / 1901.52) / (2 * math.pi))
+    assert (round(fx, 2), round(fy, 2)) == (2.0, 2.51)

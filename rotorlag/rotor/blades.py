@@ -48,9 +48,10 @@ def linearized_blade(model, vacuum=None, n_modes=N_MODES):
     t = translation_of(model, size)
     null = scipy.linalg.null_space(c) if c.size else np.eye(size)
     if vacuum is not None:
+        initial = exu.ConfigurationType.Initial
         vacuum.mbs.systemData.SetODE2Coordinates(
-            model.mbs.systemData.GetODE2Coordinates(
-                configuration=exu.ConfigurationType.Initial), configuration=exu.ConfigurationType.Initial)
+            model.mbs.systemData.GetODE2Coordinates(configuration=initial),
+            configuration=initial)
         _, k_vac, d_vac, _ = vacuum.jacobians()
         k_a, d_a = k - k_vac, d - d_vac
     else:
