@@ -145,6 +145,13 @@ class BladeModel:
     load_radius : float, optional
         Radius [m] of the point where :meth:`set_tip_force` applies its
         force (a mesh node is put there); default the blade tip.
+    mbs : exudyn MainSystem, optional
+        Build the blade into this system (shared with other blades, as
+        the rotor of :mod:`rotorlag.rotor.time_domain` does) instead of
+        one of its own; its coordinates are then a block starting at
+        :attr:`coordinate_offset`. The owner of a shared system sets its
+        post-step function (calling each model's ``_post_step``) and
+        solves it; ``solve_static`` of one model would solve them all.
 
     Attributes
     ----------
@@ -154,7 +161,7 @@ class BladeModel:
     """
 
     def __init__(self, blade, rotor_speed=None, collective=0.0, n_elements=9,
-                 root=None, load_radius=None, aero=None):
+                 root=None, load_radius=None, aero=None, mbs=None):
         if rotor_speed is None:
             rotor_speed = blade.rotor_speed if blade.rotor_speed else 0.0
         end = blade.tip.start if blade.tip is not None else blade.radius
@@ -173,8 +180,11 @@ class BladeModel:
         self.root = root if root is not None else ClampedRoot()
         self.mesh = self.root.discretize(blade, n_elements)
         self.section_angles = section_angle(collective, self.mesh.twist)
-        self.system_container = exu.SystemContainer()
-        self.mbs = self.system_container.AddSystem()
+        if mbs is None:
+            self.system_container = exu.SystemContainer()
+            self.mbs = self.system_container.AddSystem()
+        else:
+            self.system_container, self.mbs = None, mbs
         self.absolute_tolerance = residual_floor(self.mesh)
         self.settings = _simulation_settings(self.absolute_tolerance)
         self._add_nodes_and_beams()
@@ -197,6 +207,17 @@ class BladeModel:
         self.solved = False
 
     # Assembly --------------------------------------------------------
+    @property
+    def coordinate_offset(self):
+        """Index of the blade's first ODE2 coordinate in its (assembled)
+        system: 0 unless the system is shared."""
+        return self.mbs.GetNodeODE2Index(self.nodes[0])
+
+    def _own(self, vector):
+        """The blade nodes' ``6 n`` entries of a system vector."""
+        start = self.coordinate_offset
+        return np.asarray(vector)[start:start + 6 * len(self.nodes)]
+
     @property
     def reference_positions(self):
         """Node reference positions in the hub frame (n, 3) [m]: along the
@@ -435,8 +456,9 @@ class BladeModel:
         for spring, k, _ in self.tension_springs:
             self.mbs.SetObjectParameter(spring, "stiffness", k)
         self.mbs.Assemble()
-        n = 6 * len(self.nodes)
-        return stiffness[:n, :n]
+        own = slice(self.coordinate_offset,
+                    self.coordinate_offset + 6 * len(self.nodes))
+        return stiffness[own, own]
 
     def _rotating_frame_matrices(self, rotor_speed):
         """Constant stiffness, damping and force of the hub-frame terms of
@@ -526,9 +548,8 @@ class BladeModel:
         """Airloads at the current state: per-segment forces (hub frame)
         and positions, and the thrust [N] and shaft torque [N m] of one
         blade (the torque the rotor needs: drag opposes rotation)."""
-        n = 6 * len(self.nodes)
-        q = np.asarray(self.mbs.systemData.GetODE2Coordinates())[:n]
-        q_t = np.asarray(self.mbs.systemData.GetODE2Coordinates_t())[:n]
+        q = self._own(self.mbs.systemData.GetODE2Coordinates())
+        q_t = self._own(self.mbs.systemData.GetODE2Coordinates_t())
         force, moment, position = self.airloads.segment_loads(q, q_t)
         torque = -np.sum(position[:, 0] * force[:, 1]
                          - position[:, 1] * force[:, 0])
@@ -666,4 +687,4 @@ class BladeModel:
         Tait-Bryan angles relative to the reference [rad]."""
         q = self.mbs.systemData.GetODE2Coordinates(
             configuration=configuration)
-        return np.asarray(q)[:6 * len(self.nodes)].reshape(-1, 6)
+        return self._own(q).reshape(-1, 6)

@@ -79,11 +79,12 @@ def softened_blade(blade, config, factor=None):
 
 def build_model(blade, config, rotor_speed=None, collective=0.0,
                 n_elements=9, *, factor=None, load_radius=None, aero=None,
-                lock_angle=0.0):
+                lock_angle=0.0, mbs=None):
     """Assembled :class:`BladeModel` of ``config`` for ``blade`` at
     ``rotor_speed`` [rad/s] (default the blade's) and ``collective`` [rad];
-    ``lock_angle`` [rad]: where a locked joint is held."""
+    ``lock_angle`` [rad]: where a locked joint is held; ``mbs``: build it
+    into that (shared) Exudyn system (:class:`BladeModel`)."""
     return BladeModel(softened_blade(blade, config, factor), rotor_speed,
                       collective, n_elements,
                       root_strategy(config, blade, lock_angle),
-                      load_radius=load_radius, aero=aero)
+                      load_radius=load_radius, aero=aero, mbs=mbs)
