@@ -66,6 +66,8 @@ from rotorlag.model.build import build_model
 from rotorlag.model.dynamics import DYNAMIC_TOLERANCE
 from rotorlag.physics.frames import tait_bryan_local_g, tait_bryan_to_matrix
 from rotorlag.physics.rotating import cross
+from userfunctions import compiled
+from userfunctions.hub import hub_terms
 
 QUARTER_TURN = np.array([[0.0, -1.0], [1.0, 0.0]])
 
@@ -126,9 +128,19 @@ class HubCoupling:
         self.size = 2 + 6 * self.n_nodes * self.n_blades
         self.airloads = ([m.airloads for m in models] if airloads else None)
         self.calls = {"mass": 0, "force": 0, "jacobian": 0}
+        self._last = None
         self.last_time = None
         self._mass = np.zeros((self.size, self.size))
         self._mass[:2, :2] = self.hub_mass
+        self.sparse_mass = False     # measured: no faster (see benchmark)
+        rows, cols = np.meshgrid(np.arange(2), np.arange(2, self.size),
+                                 indexing="ij")
+        hub = [(i, j, self.hub_mass[i, j]) for i in range(2)
+               for j in range(2)]
+        self._triplets = np.array(
+            hub + [(i, j, 0.0) for i, j in zip(rows.ravel(), cols.ravel())]
+            + [(j, i, 0.0) for i, j in zip(rows.ravel(), cols.ravel())],
+            dtype=float)
 
     def azimuths(self, t):
         return self.rotor_speed * t + self.phases
@@ -152,18 +164,61 @@ class HubCoupling:
         return out, rot, g
 
     # Exudyn user functions -------------------------------------------
-    def mass_matrix(self, mbs, t, itemNumber, q, q_t):
-        self.calls["mass"] += 1
-        q = np.asarray(q)
+    def terms(self, t, q, q_t):
+        """The in-plane mass coupling rows ``R_k B_k`` (2, 6 n N) and the
+        hub's inertial force ``sum_k R_k (-Omega^2 c_k + 2 Omega J c_k' +
+        a_k)`` (2,) at one state; Exudyn asks for the mass matrix and the
+        forces at the same state, so the last evaluation is kept."""
+        last = self._last
+        if (last is not None and last[0] == t and np.array_equal(last[1], q)
+                and np.array_equal(last[2], q_t)):
+            return last[3], last[4]
+        if compiled.AVAILABLE:
+            coupling = np.empty((2, self.size - 2))
+            inertial = np.empty(2)
+            hub_terms(q, q_t, float(t), self.mass, self.chi,
+                      self.reference_positions, self.reference_rotations,
+                      self.phases, self.rotor_speed, coupling, inertial)
+        else:
+            coupling, inertial = self.terms_numpy(t, q, q_t)
+        self._last = (t, q.copy(), q_t.copy(), coupling, inertial)
+        return coupling, inertial
+
+    def terms_numpy(self, t, q, q_t):
+        """:meth:`terms` by the numpy kernels (the reference)."""
         blades = self._blades(q)
         angles = self.reference_rotations + blades[..., 3:]
         b, _, _ = self._b_matrix(angles)
         r = _rotations(self.azimuths(t))                       # (N, 2, 2)
-        coupling = np.einsum("kab,knbj->kanj", r, b).reshape(
-            self.n_blades, 2, 6 * self.n_nodes)
+        coupling = np.concatenate(list(np.einsum(
+            "kab,knbj->kanj", r, b).reshape(self.n_blades, 2,
+                                            6 * self.n_nodes)), axis=1)
+        om = self.rotor_speed
+        c, c_t, a = self.first_moments(q, q_t)
+        inertial = (-om**2 * c[:, :2] + 2 * om * c_t[:, :2] @ QUARTER_TURN.T
+                    + a[:, :2])                                # (N, 2)
+        return coupling, np.einsum("kab,kb->a", r, inertial)
+
+    # Exudyn user functions -------------------------------------------
+    def mass_matrix(self, mbs, t, itemNumber, q, q_t):
+        self.calls["mass"] += 1
+        coupling, _ = self.terms(t, np.asarray(q, float),
+                                 np.asarray(q_t, float))
+        if self.sparse_mass:
+            # sparse triplets (row, column, value): the hub's block and
+            # the coupling rows and columns only (the dense matrix costs
+            # Exudyn its full size at every iteration)
+            triplets = self._triplets
+            n = coupling.size
+            triplets[4:4 + n, 2] = coupling.ravel()
+            triplets[4 + n:, 2] = coupling.ravel()
+            container = exu.MatrixContainer()
+            container.SetWithSparseMatrix(triplets, self.size, self.size,
+                                          False)
+            return container
         m = self._mass
-        m[:2, 2:] = np.concatenate(list(coupling), axis=1)
-        m[2:, :2] = m[:2, 2:].T
+        m[:2, 2:] = coupling
+        m[2:, :2] = coupling.T
         return m
 
     def first_moments(self, q, q_t):
@@ -197,16 +252,12 @@ class HubCoupling:
     def force(self, mbs, t, itemNumber, q, q_t):
         self.calls["force"] += 1
         q, q_t = np.asarray(q, float), np.asarray(q_t, float)
-        om = self.rotor_speed
-        r = _rotations(self.azimuths(t))
-        c, c_t, a = self.first_moments(q, q_t)
-        inertial = (-om**2 * c[:, :2] + 2 * om * c_t[:, :2] @ QUARTER_TURN.T
-                    + a[:, :2])                                # (N, 2)
+        _, inertial = self.terms(t, q, q_t)
         out = np.zeros(self.size)
         out[:2] = (-self.support_damping @ q_t[:2]
-                   - self.support_stiffness @ q[:2]
-                   - np.einsum("kab,kb->a", r, inertial))
+                   - self.support_stiffness @ q[:2] - inertial)
         if self.airloads is not None:
+            r = _rotations(self.azimuths(t))
             blades = self._blades(q)
             v = self._shifted(q_t, r)
             n6 = 6 * self.n_nodes
@@ -233,14 +284,10 @@ class HubCoupling:
         d_q[:2, :2] = -self.support_stiffness
         d_v[:2, :2] = -self.support_damping
         blades = self._blades(q)
-        angles = self.reference_rotations + blades[..., 3:]
-        b, _, _ = self._b_matrix(angles)
         n6 = 6 * self.n_nodes
-        for k in range(self.n_blades):
-            cols = slice(2 + k * n6, 2 + (k + 1) * n6)
-            rb = r[k] @ np.concatenate(list(b[k]), axis=1)     # (2, 6n)
-            d_q[:2, cols] = om**2 * rb
-            d_v[:2, cols] = -2 * om * QUARTER_TURN @ rb
+        coupling, _ = self.terms(t, q, q_t)
+        d_q[:2, 2:] = om**2 * coupling
+        d_v[:2, 2:] = -2 * om * QUARTER_TURN @ coupling
         if self.airloads is not None:
             v = self._shifted(q_t, r)
             translation = np.zeros((n6, 2))
@@ -431,8 +478,9 @@ class RotorTimeDomain:
     def _post_step(self, mbs, t):
         go = True
         for model in self.models:
-            if model._post_step(mbs, t) is False:
-                go = False
+            for hook in model.post_step_hooks:
+                if hook(model, t) is False:
+                    go = False
         if self.record is not None and t > self.record[-1][0]:
             self._store(t)
         return go
