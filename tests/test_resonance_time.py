@@ -132,3 +132,33 @@ def test_growth_on_the_skid_gear_is_coleman(blade, lin):
         assert pole.imag == pytest.approx(unstable.imag, rel=0.005)
     # small enough to stay linear: the hub moves millimetres
     assert np.abs(res.hub).max() < 5e-3
+
+
+@pytest.mark.validation(
+    reference="Coleman's largest real part with airloads (hover trim at "
+              "8 deg, 47 rad/s, skid gear)",
+    quantity="growth rate of the hub and the cyclic lag, with air",
+    tolerance="5 %", achieved="1.8 %")
+def test_growth_with_airloads_is_coleman(blade, lin):
+    """The same rotor trimmed in hover at 8 deg collective, at 47 rad/s,
+    the airloads feeling the hub's velocity: Coleman +0.45755 /s at
+    15.9879 rad/s. Measured (3 s at 100 steps a revolution, pencil after
+    0.5 s): 0.45439, 0.44927, 0.45960, 0.45962 /s (-0.7, -1.8, +0.45,
+    +0.45 %) at 15.985-15.995 rad/s; 11 s wall time."""
+    from rotorlag.physics.aero import AeroSettings
+    from rotorlag.rotor.resonance import rotor_resonance
+    support, omega, collective = load_support("skid"), 47.0, math.radians(8)
+    coleman = rotor_resonance(blade, lin, support, [omega],
+                              collective=collective, aero=True)
+    unstable = max((s[0] for s in coleman.eigenvalues), key=lambda s: s.real)
+    assert unstable.real > 0.3
+    rotor = RotorTimeDomain(blade, lin, support, omega, collective,
+                            aero=AeroSettings())
+    rotor.set_state(hub_velocity=(0.0, 0.01))
+    res = rotor.simulate(3.0, steps_per_revolution=100)
+    for signal in (res.hub[:, 1], res.hub[:, 0], res.cyclic_lag[:, 0],
+                   res.cyclic_lag[:, 1]):
+        pole, _, _ = growth_rate(res.time, signal, order=12, start=0.5,
+                                 decimate=4)
+        assert pole.real == pytest.approx(unstable.real, rel=0.05)
+        assert pole.imag == pytest.approx(unstable.imag, rel=0.005)
