@@ -52,6 +52,7 @@ blades' steady first moments ``sum_k R_k c_k`` cancel for N >= 2).
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -332,7 +333,9 @@ class RotorTimeDomain:
     Support` or ``(mass, damping, stiffness)`` (2, 2) matrices), at
     ``rotor_speed`` [rad/s] and ``collective`` [rad]; ``aero``: a
     :class:`rotorlag.physics.aero.AeroSettings` (trimmed in hover) or None
-    (in vacuo, about the static equilibrium).
+    (in vacuo, about the static equilibrium); ``dampers_off``: the blade
+    numbers (1..N) whose lag damper is inoperative (as
+    :func:`rotorlag.rotor.resonance.rotor_resonance`).
 
     The reference blade (``self.reference``) is the single blade's own
     model, solved or trimmed; the rotor's system (``self.mbs``) holds the
@@ -341,8 +344,9 @@ class RotorTimeDomain:
     """
 
     def __init__(self, blade, config, support, rotor_speed, collective=0.0,
-                 n_elements=9, aero=None, n_blades=None):
+                 n_elements=9, aero=None, n_blades=None, dampers_off=()):
         self.blade, self.config = blade, config
+        self.dampers_off = tuple(dampers_off)
         self.rotor_speed = float(rotor_speed)
         self.collective = float(collective)
         self.n_blades = int(n_blades or blade.number_of_blades)
@@ -363,7 +367,10 @@ class RotorTimeDomain:
         self.mbs = mbs = self.container.AddSystem()
         self.models = []
         for k in range(self.n_blades):
-            model = build_model(blade, config, rotor_speed, collective,
+            # an inoperative damper changes no static state: the trim holds
+            own = (dataclasses.replace(config, damper=False)
+                   if k + 1 in self.dampers_off else config)
+            model = build_model(blade, own, rotor_speed, collective,
                                 n_elements, aero=aero, mbs=mbs)
             if aero is not None:
                 # the airloads move to the coupling (with the hub's velocity)
