@@ -162,3 +162,43 @@ def test_growth_with_airloads_is_coleman(blade, lin):
                                  decimate=4)
         assert pole.real == pytest.approx(unstable.real, rel=0.05)
         assert pole.imag == pytest.approx(unstable.imag, rel=0.005)
+
+
+@pytest.mark.validation(
+    reference="Floquet's largest characteristic exponent (one damper "
+              "inoperative, elastic blades on a lag hinge, skid gear, "
+              "24 rad/s, in vacuo)",
+    quantity="growth rate of the hub motion",
+    tolerance="5 %", achieved="3 %")
+def test_inoperative_damper_growth_is_floquet(blade, tmp_path):
+    """The default blade on the attachment's lag hinge at 0.40 m with a
+    400 N m s/rad damper, four blades, blade 1's damper off: no longer
+    isotropic, so Coleman does not apply; Floquet gives +0.7403 /s at
+    15.404 rad/s (all dampers on: +0.5633 /s; all off: +1.1001 /s, which
+    the time domain reproduces, 1.102 /s). Hub kicked sideways, 4 s at
+    100 steps a revolution, the matrix pencil (order 24) of the hub's
+    motion after 1.5 s: the rate of the same Floquet mode, seen at its
+    harmonics 15.40 and 2 Omega - 15.40 = 32.60 rad/s: measured 0.7624
+    and 0.7629 /s at 32.59 rad/s (+3.0 %; longer records come closer,
+    records of 2-3 s are still in the transient, 0.75 to 0.98 /s). About
+    20 s wall time."""
+    from rotorlag.inputs.configurations import load_configurations
+    from rotorlag.rotor.resonance import rotor_resonance
+    path = tmp_path / "hinge.toml"
+    path.write_text('[attachment.hinge]\nroot_end_m = 0.60\n'
+                    'damper = { c_nms_per_rad = 400.0 }\n'
+                    '[config.Hinge]\nroot = "joint"\nspring = "none"\n'
+                    'friction = false\nattachment = "hinge"\n')
+    hinge = load_configurations(path)["Hinge"]
+    support, omega = load_support("skid"), 24.0
+    floquet = rotor_resonance(blade, hinge, support, [omega], aero=False,
+                              dampers_off=(1,), method="floquet")
+    rate = floquet.max_real_part[0]
+    assert rate == pytest.approx(0.7403, rel=1e-3)
+    rotor = RotorTimeDomain(blade, hinge, support, omega, dampers_off=(1,))
+    rotor.set_state(hub_velocity=(0.0, 0.01))
+    res = rotor.simulate(4.0, steps_per_revolution=100)
+    for signal in (res.hub[:, 1], res.hub[:, 0]):
+        pole, _, _ = growth_rate(res.time, signal, order=24, start=1.5,
+                                 decimate=4)
+        assert pole.real == pytest.approx(rate, rel=0.05)

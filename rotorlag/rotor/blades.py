@@ -39,14 +39,16 @@ from rotorlag.rotor.system import BladeLinear
 N_MODES = 6
 
 
-def linearized_blade(model, vacuum=None, n_modes=N_MODES):
+def linearized_blade(model, vacuum=None, n_modes=N_MODES, like=None):
     """The :class:`BladeLinear` of an assembled, trimmed (or statically
     solved) model; ``vacuum``: the same model without airloads (for the
-    airload Jacobians; None: the model has none)."""
+    airload Jacobians; None: the model has none). ``like``: another
+    blade's :class:`BladeLinear` whose basis (and names) to project on,
+    so that blades which differ in their damping only (an inoperative
+    damper) have the same coordinates."""
     m, k, d, c = model.jacobians()
     size = m.shape[0]
     t = translation_of(model, size)
-    null = scipy.linalg.null_space(c) if c.size else np.eye(size)
     if vacuum is not None:
         initial = exu.ConfigurationType.Initial
         vacuum.mbs.systemData.SetODE2Coordinates(
@@ -56,31 +58,40 @@ def linearized_blade(model, vacuum=None, n_modes=N_MODES):
         k_a, d_a = k - k_vac, d - d_vac
     else:
         k_a = d_a = np.zeros_like(k)
+    if like is not None:
+        full, names = like.basis, like.names
+    else:
+        full, names = _basis(model, m, k, d, c, n_modes)
+    return BladeLinear(
+        mass=full.T @ m @ full, damping=full.T @ d @ full,
+        stiffness=full.T @ k @ full,
+        first_moment=t.T @ m @ full,
+        blade_mass=float((t.T @ m @ t)[0, 0]),
+        names=names, kinds=[n.rstrip("0123456789") for n in names],
+        hub_velocity_load=full.T @ d_a @ t,
+        force_stiffness=t.T @ k_a @ full,
+        force_damping=t.T @ d_a @ full,
+        force_hub_velocity=t.T @ d_a @ t, basis=full)
+
+
+def _basis(model, m, k, d, c, n_modes):
+    """The reduction basis (full coordinates) and the names of its
+    columns: the lowest ``n_modes`` undamped modes on the independent
+    coordinates and one Krylov vector each (module docstring)."""
+    null = scipy.linalg.null_space(c) if c.size else np.eye(m.shape[0])
     mz, kz, dz = (null.T @ x @ null for x in (m, k, d))
-    sym_k, sym_m = 0.5 * (kz + kz.T), 0.5 * (mz + mz.T)
-    _, phi = scipy.linalg.eigh(sym_k, sym_m, subset_by_index=[0, n_modes - 1])
-    shapes = null @ phi
+    sym_m = 0.5 * (mz + mz.T)
+    _, phi = scipy.linalg.eigh(0.5 * (kz + kz.T), sym_m,
+                               subset_by_index=[0, n_modes - 1])
     n_node = 6 * len(model.nodes)
     names = label_modes(classify(motion_shares(
-        shapes[:n_node], model.mesh.mass, model.mesh.inertia,
+        (null @ phi)[:n_node], model.mesh.mass, model.mesh.inertia,
         len(model.nodes))))
     krylov = np.linalg.solve(kz, dz @ phi)
     krylov -= phi @ (phi.T @ sym_m @ krylov)
     krylov, _ = np.linalg.qr(krylov)
-    basis = np.hstack([phi, krylov])
     names = names + [f"residual{i + 1}" for i in range(n_modes)]
-    kinds = [n.rstrip("0123456789") for n in names]
-    full = null @ basis
-    return BladeLinear(
-        mass=basis.T @ mz @ basis, damping=basis.T @ dz @ basis,
-        stiffness=basis.T @ kz @ basis,
-        first_moment=t.T @ m @ full,
-        blade_mass=float((t.T @ m @ t)[0, 0]),
-        names=names, kinds=kinds,
-        hub_velocity_load=full.T @ d_a @ t,
-        force_stiffness=t.T @ k_a @ full,
-        force_damping=t.T @ d_a @ full,
-        force_hub_velocity=t.T @ d_a @ t)
+    return null @ np.hstack([phi, krylov]), names
 
 
 def translation_of(model, size):
@@ -112,7 +123,9 @@ class Linearizer:
         self.vacuum = (build_model(blade, config, None, collective,
                                    n_elements) if aero is not None else None)
 
-    def at(self, rotor_speed):
+    def at(self, rotor_speed, like=None):
+        """The blade at ``rotor_speed`` [rad/s] (``like``: the basis of
+        another blade, :func:`linearized_blade`)."""
         model = self.model
         model.set_rotor_speed(rotor_speed)
         if self.vacuum is not None:
@@ -121,7 +134,7 @@ class Linearizer:
             model.solve_static()
         else:
             hover_trim(self.blade, self.collective, model=model)
-        return linearized_blade(model, self.vacuum, self.n_modes)
+        return linearized_blade(model, self.vacuum, self.n_modes, like)
 
 
 def elastic_blade(blade, config, rotor_speed, collective, aero=None,

@@ -205,7 +205,7 @@ def rotor_resonance(blade, config, support, omegas, collective=0.0,
 
     def system(omega):
         damped = on.at(omega)
-        undamped = off.at(omega) if off is not None else None
+        undamped = off.at(omega, damped) if off is not None else None
         blade_mass.append(damped.blade_mass)
         blades = [undamped if k + 1 in dampers_off else damped
                   for k in range(n_blades)]

@@ -73,6 +73,9 @@ class BladeLinear:
         ``F_v``: in-plane airload per hub velocity, minus.
     names : list of str
         What each coordinate is (for the mode names).
+    basis : (full coordinates, n), optional
+        The blade model's coordinates per reduced coordinate (None for an
+        analytic blade).
     kinds : list of str
         The kind of motion of each coordinate: "lag", "flap", "torsion",
         "axial" (for the mode names).
@@ -89,6 +92,7 @@ class BladeLinear:
     force_stiffness: np.ndarray = None
     force_damping: np.ndarray = None
     force_hub_velocity: np.ndarray = None
+    basis: np.ndarray = field(default=None, repr=False)
 
     def __post_init__(self):
         n = self.mass.shape[0]
