@@ -11,8 +11,9 @@ import numpy as np
 import pytest
 
 from rotorlag.inputs.support import Support, load_support
+from rotorlag.physics.identification import signal_poles
 from rotorlag.rotor.time_domain import (HubCoupling, RotorTimeDomain,
-                                        growth_rate, signal_poles)
+                                        growth_rate)
 
 OMEGA = 46.0                  # rad/s: unstable on the skid gear, in vacuo
 

@@ -10,7 +10,8 @@ section 5). Pure numpy/scipy; works on any sampled signal.
   viscous decay only: friction gives a linear envelope.
 - :func:`damped_sine_fit`: least squares ``x = A exp(-zeta w t) cos(w_d t +
   phi) + c``, the better estimator for short records.
-- :func:`matrix_pencil`: Hua & Sarkar (1990), poles of the signal.
+- :func:`matrix_pencil`: Hua & Sarkar (1990), poles of the signal
+  (:func:`signal_poles`: all of them).
 - :func:`per_cycle_decrement` and :func:`hilbert_backbone`: amplitude-
   dependent frequency and damping from a longer record (Feldman 1994).
 - :class:`SwingCounter`: the extremes of a decay as it is computed, for the
@@ -125,27 +126,36 @@ def damped_sine_fit(t, x, frequency=None, damping=None):
     return math.exp(logw) / (2 * math.pi), math.tan(atz), quality
 
 
-def matrix_pencil(t, x, order=2, pencil=None):
-    """Poles s = -zeta w + i w_d of ``x`` by the matrix pencil method;
-    returns (frequency [Hz], damping ratio) of the dominant oscillatory
-    pole (largest amplitude)."""
+def signal_poles(t, x, order=2, pencil=None):
+    """Poles ``s`` [1/s] and amplitudes of the uniformly sampled signal
+    ``x(t)`` by the matrix pencil (Hua and Sarkar 1990) of ``order`` (two
+    per oscillating mode), the mean removed; sorted by amplitude, largest
+    first."""
     t, x, dt = _uniform(t, x)
     y = x - x.mean()
     n = len(y)
     L = pencil or n // 3
-    hankel = np.array([y[i:i + L + 1] for i in range(n - L)])
-    u, sv, vh = np.linalg.svd(hankel, full_matrices=False)
+    hankel = np.lib.stride_tricks.sliding_window_view(y, L + 1)
+    _, _, vh = np.linalg.svd(hankel, full_matrices=False)
     v = vh[:order].T
-    v1, v2 = v[:-1], v[1:]
-    z = np.linalg.eigvals(np.linalg.pinv(v1) @ v2)
+    z = np.linalg.eigvals(np.linalg.pinv(v[:-1]) @ v[1:])
     s = np.log(z.astype(complex)) / dt
-    oscillatory = s[s.imag > 0]
-    if oscillatory.size == 0:
-        raise ValueError("no oscillatory pole found")
     # amplitudes by least squares on the Vandermonde basis
     basis = np.exp(np.outer(np.arange(n) * dt, s))
     amps = np.abs(np.linalg.lstsq(basis, y.astype(complex), rcond=None)[0])
-    pole = s[s.imag > 0][np.argmax(amps[s.imag > 0])]
+    ranked = np.argsort(-amps, kind="stable")
+    return s[ranked], amps[ranked]
+
+
+def matrix_pencil(t, x, order=2, pencil=None):
+    """Poles s = -zeta w + i w_d of ``x`` by the matrix pencil method;
+    returns (frequency [Hz], damping ratio) of the dominant oscillatory
+    pole (largest amplitude)."""
+    s, _ = signal_poles(t, x, order, pencil)
+    oscillatory = s[s.imag > 0]
+    if oscillatory.size == 0:
+        raise ValueError("no oscillatory pole found")
+    pole = oscillatory[0]
     wn = abs(pole)
     return wn / (2 * math.pi), -pole.real / wn
 

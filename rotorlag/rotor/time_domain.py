@@ -66,6 +66,7 @@ from rotorlag.analysis.trim import hover_trim
 from rotorlag.model.build import build_model
 from rotorlag.model.dynamics import DYNAMIC_TOLERANCE
 from rotorlag.physics.frames import tait_bryan_local_g, tait_bryan_to_matrix
+from rotorlag.physics.identification import signal_poles
 from rotorlag.physics.rotating import cross
 from userfunctions import compiled
 from userfunctions.hub import hub_terms
@@ -560,27 +561,6 @@ class RotorTimeDomain:
 
 
 # Identification ----------------------------------------------------------
-def signal_poles(t, x, order=8, pencil=None):
-    """Poles ``s`` [1/s] and amplitudes of a uniformly sampled signal by
-    the matrix pencil (Hua and Sarkar 1990) of ``order`` (two per
-    oscillating mode), the mean removed; sorted by amplitude, largest
-    first."""
-    t = np.asarray(t, float)
-    y = np.asarray(x, float) - np.mean(x)
-    dt = float(np.mean(np.diff(t)))
-    n = len(y)
-    L = pencil or n // 3
-    hankel = np.lib.stride_tricks.sliding_window_view(y, L + 1)
-    _, _, vh = np.linalg.svd(hankel, full_matrices=False)
-    v = vh[:order].T
-    z = np.linalg.eigvals(np.linalg.pinv(v[:-1]) @ v[1:])
-    s = np.log(z.astype(complex)) / dt
-    basis = np.exp(np.outer(t - t[0], s))
-    amps = np.abs(np.linalg.lstsq(basis, y.astype(complex), rcond=None)[0])
-    order_ = np.argsort(-amps)
-    return s[order_], amps[order_]
-
-
 def growth_rate(t, x, frequency=None, order=8, start=0.0, decimate=1):
     """The real part [1/s] of the pole of ``x(t)`` (after ``start`` [s])
     with the largest real part among those carrying at least 1 % of the
