@@ -203,3 +203,25 @@ def test_inoperative_damper_growth_is_floquet(blade, tmp_path):
         pole, _, _ = growth_rate(res.time, signal, order=24, start=1.5,
                                  decimate=4)
         assert pole.real == pytest.approx(rate, rel=0.05)
+
+
+def test_resonance_command_time_domain(capsys):
+    """``rotorlag resonance --time-domain``: the fitted growth beside the
+    linear one in the JSON (measured 0.4452 against Coleman's 0.4559 /s
+    over a 1.5 s record at 46 rad/s in vacuo, -2.3 %); out-of-range
+    durations refused."""
+    import json
+
+    from rotorlag.cli import main
+    assert main(["resonance", "--support", "skid", "--omega", "46",
+                 "--no-aero", "--time-domain", "1.5", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    check, = data["time_domain"]
+    assert check["linear_max_real_part_per_s"] == data[
+        "max_real_part_per_s"][0]
+    assert check["growth_rate_per_s"] == pytest.approx(
+        check["linear_max_real_part_per_s"], rel=0.05)
+    assert len(check["time_s"]) == len(check["hub_m"]) > 1000
+    assert main(["resonance", "--support", "skid", "--omega", "46",
+                 "--time-domain", "0.1"]) == 2
+    assert "--time-domain 0.1" in capsys.readouterr().err

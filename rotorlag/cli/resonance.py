@@ -34,6 +34,12 @@ def add_parser(sub):
                         "default there) or floquet (the default otherwise)")
     p.add_argument("--modes", type=int, default=6,
                    help="blade modes kept per blade (default 6)")
+    p.add_argument("--time-domain", type=float, metavar="SECONDS",
+                   help="also integrate the full nonlinear rotor on its "
+                        "support for SECONDS at each --omega (the hub "
+                        "kicked sideways at 1 cm/s; about 5 s of computing "
+                        "per simulated second with 4 blades: give one or "
+                        "two speeds) and fit its growth rate")
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", metavar="FILE",
                    help="fixed-frame frequencies and real parts over speed")
@@ -68,6 +74,25 @@ def run(args):
                              aero=not args.no_aero, dampers_off=off,
                              method=method, n_elements=args.elements,
                              n_modes=args.modes)
+    checks = []
+    if args.time_domain is not None:
+        if not 0.5 <= args.time_domain <= 60:
+            raise UsageError(f"--time-domain {args.time_domain:g}: give 0.5 "
+                             f"to 60 s (about 5 s of computing a simulated "
+                             f"second)")
+        from rotorlag.physics.aero import AeroSettings
+        from rotorlag.rotor.time_domain import time_domain_check
+        air = (AeroSettings() if not args.no_aero and blade.aero is not None
+               else None)
+        for i, om in enumerate(omegas):
+            check = time_domain_check(
+                blade, result.config, support, om, args.time_domain,
+                math.radians(args.collective), air, off, n_elements=args.
+                elements)
+            check["linear_max_real_part_per_s"] = float(
+                result.max_real_part[i])
+            checks.append(check)
+        result.info["time_domain"] = checks
     if args.plot:
         result.plot(args.plot)
     if args.json:
@@ -81,21 +106,21 @@ def run(args):
           f", {method}" + (f", dampers off on blades {off}" if off else ""))
     print(f"  body frequencies with the rotor's mass: x {fx:.3f} Hz, "
           f"y {fy:.3f} Hz")
-    lag = next((n for n in result.names if n.startswith("regressing lag")),
-               None)
-    print("  omega [rad/s]  " + (f"{lag} [Hz]  real part [1/s]  "
-                                 if lag else "") + "largest real part [1/s]")
-    for i, om in enumerate(result.omega):
-        row = f"  {om:12.3f}  "
-        if lag:
-            s = result.mode(lag)[i]
-            row += f"{abs(s.imag) / (2 * math.pi):12.4f}  {s.real:15.4f}  "
-        r = result.max_real_part[i]
-        print(row + f"{r:12.4f}" + ("  (unstable)" if r > 0 else ""))
+    print("  omega [rad/s]  largest real part [1/s]  of the mode")
+    for om, r, name in zip(result.omega, result.max_real_part,
+                           result.least_stable):
+        print(f"  {om:12.3f}  {r:22.4f}  {name}"
+              + ("  (unstable)" if r > 0 else ""))
+    for c in checks:
+        print(f"  time domain at {c['omega_rad_s']:.3f} rad/s "
+              f"({args.time_domain:g} s, {c['wall_time_s']:.1f} s of "
+              f"computing): growth rate {c['growth_rate_per_s']:+.4f} 1/s at "
+              f"{c['frequency_rad_s']:.3f} rad/s; linear "
+              f"{c['linear_max_real_part_per_s']:+.4f} 1/s")
     ranges = result.unstable_ranges()
     end = result.omega[-1]
     print("  unstable: " + (", ".join(
-        f"{lo:.2f} to {hi:.2f} rad/s" + (" (the end of the range)"
-                                         if hi == end else "")
+        (f"at {lo:.2f} rad/s" if lo == hi else f"{lo:.2f} to {hi:.2f} rad/s"
+         + (" (to the end of the range)" if hi == end else ""))
         for lo, hi in ranges) if ranges else "nowhere in the speed range"))
     return 0

@@ -47,6 +47,8 @@ class ResonanceResult:
     max_real_part: np.ndarray
     body_frequencies_hz: tuple = ()
     info: dict = field(default_factory=dict)
+    config: object = field(default=None, repr=False)  # as analysed
+    least_stable: list = field(default_factory=list)  # its name per speed
 
     def unstable_ranges(self):
         """Speed intervals [rad/s] where the largest real part is positive,
@@ -79,6 +81,7 @@ class ResonanceResult:
         out = {"omega_rad_s": self.omega.tolist(), "method": self.method,
                "modes": modes,
                "max_real_part_per_s": self.max_real_part.tolist(),
+               "least_stable_mode": list(self.least_stable),
                "unstable_omega_rad_s": self.unstable_ranges()}
         out.update(self.info)
         return out
@@ -114,7 +117,7 @@ def sweep(systems, omegas, method="coleman", n_modes=None, progress=None):
     ``n_modes`` oscillating modes of the first speed are tracked (default
     all that every speed has)."""
     omegas = np.asarray(omegas, dtype=float)
-    per_speed, weights, max_real = [], None, []
+    per_speed, weights, max_real, least = [], None, [], []
     for i, om in enumerate(omegas):
         system = systems(om)
         modes = modes_at(system, method)
@@ -127,6 +130,7 @@ def sweep(systems, omegas, method="coleman", n_modes=None, progress=None):
         max_real.append(0.0 if abs(largest) < ROUND_OFF * scale
                         else largest)
         per_speed.append([m for m in modes if m.eigenvalue.imag > 0])
+        least.append(max(modes, key=lambda m: m.eigenvalue.real).name)
         if progress is not None:
             progress(i + 1, len(omegas))
     count = min(len(m) for m in per_speed)
@@ -156,7 +160,8 @@ def sweep(systems, omegas, method="coleman", n_modes=None, progress=None):
         values[:, j] = [m.eigenvalue for m in tracked]
     return ResonanceResult(omega=omegas, method=method, names=names,
                            eigenvalues=values,
-                           max_real_part=np.array(max_real))
+                           max_real_part=np.array(max_real),
+                           least_stable=least)
 
 
 def _unique_names(names):
@@ -215,6 +220,7 @@ def rotor_resonance(blade, config, support, omegas, collective=0.0,
     result = sweep(system, omegas, method, progress=progress)
     result.body_frequencies_hz = support.frequencies_hz(
         n_blades * blade_mass[0])
+    result.config = config
     result.info = {"config": config.name, "blade": blade.name,
                    "number_of_blades": n_blades,
                    "collective_deg": math.degrees(collective),

@@ -591,3 +591,27 @@ def envelope_rate(t, x, start=0.0):
     if len(peaks) < 3:
         raise ValueError("fewer than 3 peaks to fit an envelope")
     return float(np.polyfit(t[peaks], np.log(x[peaks]), 1)[0])
+
+
+def time_domain_check(blade, config, support, rotor_speed, duration,
+                      collective=0.0, aero=None, dampers_off=(),
+                      kick=0.01, n_elements=9, steps_per_revolution=100):
+    """The rotor's time domain at ``rotor_speed`` [rad/s]: the hub kicked
+    sideways at ``kick`` [m/s] from the trim, integrated for ``duration``
+    [s], and the growth rate of the hub's lateral motion after a third of
+    the record (the matrix pencil, order 24: the least-damped pole that
+    carries at least 1 % of the signal). Returns a dict: ``omega_rad_s``,
+    ``growth_rate_per_s``, ``frequency_rad_s``, the records (``time_s``,
+    ``hub_m`` (n, 2), ``cyclic_lag_m`` (n, 2)) and ``wall_time_s``."""
+    rotor = RotorTimeDomain(blade, config, support, rotor_speed, collective,
+                            n_elements, aero, dampers_off=dampers_off)
+    rotor.set_state(hub_velocity=(0.0, kick))
+    res = rotor.simulate(duration, steps_per_revolution=steps_per_revolution)
+    pole, _, _ = growth_rate(res.time, res.hub[:, 1], order=24,
+                             start=duration / 3, decimate=4)
+    return {"omega_rad_s": float(rotor_speed),
+            "growth_rate_per_s": float(pole.real),
+            "frequency_rad_s": float(abs(pole.imag)),
+            "time_s": res.time.tolist(), "hub_m": res.hub.tolist(),
+            "cyclic_lag_m": res.cyclic_lag.tolist(),
+            "wall_time_s": res.wall_time}
