@@ -92,7 +92,9 @@ def test_unloading_follows_sticking_tangent():
      ["friction_coefficients[1]", "-0.1"]),
     (lambda: Attachment(spring=SPRING, friction=IWAN,
                         friction_coefficients=[0.1, 0.1]), ["lever"]),
-    (lambda: Attachment(), ["spring or friction"]),
+    # a joint with neither spring nor friction is the articulated hinge
+    # (docs/resonance.md); a negative damper is refused
+    (lambda: Attachment(damper=-1.0), ["damper = -1.0", "N m s/rad"]),
     (lambda: JointRoot(Attachment(spring=SPRING), 0.5, 0.4), ["root_end"]),
 ])
 def test_bad_attachment_parameters(make, words):

@@ -354,3 +354,30 @@ def test_shipped_support_body_frequencies():
     fx, fy = load_support("skid").frequencies_hz(4 * 25.38)
     assert fx == pytest.approx(math.sqrt(3.0e5 / 1901.52) / (2 * math.pi))
     assert (round(fx, 2), round(fy, 2)) == (2.0, 2.51)
+
+
+def test_per_blade_dampers(tmp_path):
+    """``dampers``: each blade's own damper. Equal values are the
+    attachment's damper (Coleman, to round-off); one zero is the
+    inoperative damper (Floquet, as ``dampers_off``); bad lists refused."""
+    from rotorlag.inputs.blade import default_blade
+    from rotorlag.inputs.support import load_support
+    from rotorlag.rotor.resonance import rotor_resonance
+    blade, support = default_blade(), load_support("skid")
+    hinge = hinge_configuration(tmp_path, 400.0)
+    plain = rotor_resonance(blade, hinge, support, [24.0], aero=False)
+    same = rotor_resonance(blade, hinge, support, [24.0], aero=False,
+                           dampers=[400.0] * 4)
+    assert same.max_real_part[0] == pytest.approx(plain.max_real_part[0],
+                                                  rel=1e-9)
+    off = rotor_resonance(blade, hinge, support, [24.0], aero=False,
+                          dampers_off=(2,), method="floquet")
+    listed = rotor_resonance(blade, hinge, support, [24.0], aero=False,
+                             dampers=[400.0, 0.0, 400.0, 400.0],
+                             method="floquet")
+    assert listed.max_real_part[0] == pytest.approx(off.max_real_part[0],
+                                                    rel=1e-9)
+    for bad in ([400.0] * 3, [400.0, -1.0, 400.0, 400.0]):
+        with pytest.raises(InputError, match="dampers"):
+            rotor_resonance(blade, hinge, support, [24.0], aero=False,
+                            dampers=bad)

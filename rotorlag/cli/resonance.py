@@ -29,6 +29,10 @@ def add_parser(sub):
     p.add_argument("--dampers-off", metavar="LIST",
                    help="blade numbers (1..N) whose lag damper is "
                         "inoperative, e.g. 1,3 (Floquet)")
+    p.add_argument("--dampers", metavar="LIST",
+                   help="each blade's lag damper [N m s/rad], N values "
+                        "(a joint configuration; Floquet where they "
+                        "differ)")
     p.add_argument("--method", choices=("coleman", "floquet"),
                    help="coleman (isotropic rotors of 3 or more blades, the "
                         "default there) or floquet (the default otherwise)")
@@ -67,13 +71,16 @@ def run(args):
         raise UsageError(f"--modes {args.modes}: keep 1 to 20 blade modes")
     off = ([int(v) for v in parse_list(args.dampers_off, "--dampers-off")]
            if args.dampers_off else [])
+    dampers = (parse_list(args.dampers, "--dampers") if args.dampers
+               else None)
+    alike = not off and (dampers is None or len(set(dampers)) == 1)
     method = args.method or ("coleman" if blade.number_of_blades >= 3
-                             and not off else "floquet")
+                             and alike else "floquet")
     result = rotor_resonance(blade, config, support, omegas,
                              math.radians(args.collective),
                              aero=not args.no_aero, dampers_off=off,
                              method=method, n_elements=args.elements,
-                             n_modes=args.modes)
+                             n_modes=args.modes, dampers=dampers)
     checks = []
     if args.time_domain is not None:
         if not 0.5 <= args.time_domain <= 60:
@@ -88,7 +95,7 @@ def run(args):
             check = time_domain_check(
                 blade, result.config, support, om, args.time_domain,
                 math.radians(args.collective), air, off, n_elements=args.
-                elements)
+                elements, dampers=dampers)
             check["linear_max_real_part_per_s"] = float(
                 result.max_real_part[i])
             checks.append(check)
@@ -103,7 +110,8 @@ def run(args):
     print(f"ground resonance of {blade.name} x {info['number_of_blades']} "
           f"({config.name}) on {support.name}, collective "
           f"{args.collective:g} deg, {'hover' if info['aero'] else 'in vacuo'}"
-          f", {method}" + (f", dampers off on blades {off}" if off else ""))
+          f", {method}" + (f", dampers off on blades {off}" if off else "")
+          + (f", dampers {dampers} N m s/rad" if dampers else ""))
     print(f"  body frequencies with the rotor's mass: x {fx:.3f} Hz, "
           f"y {fy:.3f} Hz")
     print("  omega [rad/s]  largest real part [1/s]  of the mode")

@@ -24,12 +24,15 @@ metric and named ``residual``.
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import scipy.linalg
 
 import exudyn as exu
 
 from rotorlag.analysis.trim import hover_trim
+from rotorlag.errors import InputError
 from rotorlag.model.build import build_model
 from rotorlag.physics.linear import classify, label_modes, motion_shares
 from rotorlag.rotor.system import BladeLinear
@@ -144,3 +147,34 @@ def elastic_blade(blade, config, rotor_speed, collective, aero=None,
     at one speed)."""
     return Linearizer(blade, config, collective, aero, n_elements,
                       n_modes).at(rotor_speed)
+
+
+def blade_configurations(config, n_blades, dampers_off=(), dampers=None):
+    """The configuration of each of ``n_blades`` blades: ``config``, with
+    the lag damper off on the blades numbered (1..N) in ``dampers_off``,
+    or each blade's damper [N m s/rad] from ``dampers`` (N values; a joint
+    configuration's attachment), for rotors whose blades differ."""
+    off = tuple(int(k) for k in dampers_off)
+    for k in off:
+        if not 1 <= k <= n_blades:
+            raise InputError.of("dampers_off", k, f"blade numbers run from "
+                                f"1 to {n_blades}")
+    if off and dampers is not None:
+        raise InputError.of("dampers", list(dampers), "give dampers_off or "
+                            "dampers, not both")
+    if off and not (config.has_joint and config.rom.damper > 0):
+        raise InputError.of("dampers_off", list(off),
+                            f"configuration '{config.name}' has no lag "
+                            f"damper to switch off")
+    if dampers is None:
+        return [dataclasses.replace(config, damper=False) if k + 1 in off
+                else config for k in range(n_blades)]
+    values = [float(c) for c in dampers]
+    if len(values) != n_blades or not all(c >= 0 for c in values):
+        raise InputError.of("dampers", values, f"needs {n_blades} values, "
+                            f"zero or positive [N m s/rad]")
+    if not config.has_joint:
+        raise InputError.of("dampers", values, f"configuration "
+                            f"'{config.name}' has no lag joint")
+    return [dataclasses.replace(config, damper=True, rom=dataclasses.replace(
+        config.rom, damper=c)) for c in values]

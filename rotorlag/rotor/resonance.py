@@ -5,7 +5,6 @@ part of all eigenvalues and the speed ranges where it is positive.
 """
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 from dataclasses import dataclass, field
@@ -175,47 +174,50 @@ def _unique_names(names):
 
 def rotor_resonance(blade, config, support, omegas, collective=0.0,
                     aero=True, dampers_off=(), method="coleman",
-                    n_elements=9, n_modes=None, progress=None):
+                    n_elements=9, n_modes=None, progress=None, dampers=None):
     """Ground resonance of ``blade``'s rotor (its ``number_of_blades``) in
     ``config`` on ``support`` (:class:`rotorlag.inputs.support.Support`)
     over ``omegas`` [rad/s] at ``collective`` [rad]: each blade linearized
     about its hover trim at each speed (``aero``; in vacuo about its
     static equilibrium otherwise) and reduced (:mod:`rotorlag.rotor.
     blades`). ``dampers_off``: the blade numbers (1..N) whose lag damper is
-    inoperative (Floquet then). A friction configuration is linearized
-    with its sliders stuck, the limit of vanishing amplitude (no friction
-    damping). Returns a :class:`ResonanceResult`."""
+    inoperative, or ``dampers``: each blade's damper [N m s/rad]
+    (:func:`rotorlag.rotor.blades.blade_configurations`; blades that differ
+    need Floquet). Every blade is projected on the first one's basis. A
+    friction configuration is linearized with its sliders stuck, the limit
+    of vanishing amplitude (no friction damping). Returns a
+    :class:`ResonanceResult`."""
     from rotorlag.analysis.lin2 import resolved
-    from rotorlag.errors import InputError
     from rotorlag.physics.aero import AeroSettings
-    from rotorlag.rotor.blades import N_MODES, Linearizer
+    from rotorlag.rotor.blades import N_MODES, Linearizer, \
+        blade_configurations
     n_blades = blade.number_of_blades
-    for k in dampers_off:
-        if not 1 <= k <= n_blades:
-            raise InputError.of("dampers_off", k, f"blade numbers run from "
-                                f"1 to {n_blades}")
-    if dampers_off and not (config.has_joint and config.rom.damper > 0):
-        raise InputError.of("dampers_off", list(dampers_off),
-                            f"configuration '{config.name}' has no lag "
-                            f"damper to switch off")
     config = resolved(blade, config, n_elements)
+    configs = blade_configurations(config, n_blades, dampers_off, dampers)
     air = AeroSettings() if aero and blade.aero is not None else None
     matrices = support.matrices()
     count = n_modes or N_MODES
-    on = Linearizer(blade, config, collective, air, n_elements, count)
-    off = (Linearizer(blade, dataclasses.replace(config, damper=False),
-                      collective, air, n_elements, count)
-           if dampers_off else None)
+    # one linearizer per distinct blade (the configurations differ in
+    # their damper only)
+    linearizers = {}
+    for c in configs:
+        key = (c.damper, c.rom.damper if c.rom is not None else 0.0)
+        if key not in linearizers:
+            linearizers[key] = Linearizer(blade, c, collective, air,
+                                          n_elements, count)
+    keys = [(c.damper, c.rom.damper if c.rom is not None else 0.0)
+            for c in configs]
     blade_mass = []
 
     def system(omega):
-        damped = on.at(omega)
-        undamped = off.at(omega, damped) if off is not None else None
-        blade_mass.append(damped.blade_mass)
-        blades = [undamped if k + 1 in dampers_off else damped
-                  for k in range(n_blades)]
-        return RotorSystem(blades, matrices[0], matrices[1], matrices[2],
-                           omega)
+        first = linearizers[keys[0]].at(omega)
+        at = {keys[0]: first}
+        for key, linearizer in linearizers.items():
+            if key not in at:
+                at[key] = linearizer.at(omega, first)
+        blade_mass.append(first.blade_mass)
+        return RotorSystem([at[key] for key in keys], matrices[0],
+                           matrices[1], matrices[2], omega)
 
     result = sweep(system, omegas, method, progress=progress)
     result.body_frequencies_hz = support.frequencies_hz(
@@ -226,6 +228,8 @@ def rotor_resonance(blade, config, support, omegas, collective=0.0,
                    "collective_deg": math.degrees(collective),
                    "aero": air is not None,
                    "dampers_off": list(dampers_off),
+                   "dampers_nms_per_rad": (None if dampers is None
+                                           else [float(c) for c in dampers]),
                    "support": support.to_dict(),
                    "body_frequencies_hz": list(result.body_frequencies_hz)}
     return result

@@ -52,7 +52,6 @@ blades' steady first moments ``sum_k R_k c_k`` cancel for N >= 2).
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -68,6 +67,7 @@ from rotorlag.model.dynamics import DYNAMIC_TOLERANCE
 from rotorlag.physics.frames import tait_bryan_local_g, tait_bryan_to_matrix
 from rotorlag.physics.identification import signal_poles
 from rotorlag.physics.rotating import cross
+from rotorlag.rotor.blades import blade_configurations
 from userfunctions import compiled
 from userfunctions.hub import hub_terms
 
@@ -335,8 +335,9 @@ class RotorTimeDomain:
     ``rotor_speed`` [rad/s] and ``collective`` [rad]; ``aero``: a
     :class:`rotorlag.physics.aero.AeroSettings` (trimmed in hover) or None
     (in vacuo, about the static equilibrium); ``dampers_off``: the blade
-    numbers (1..N) whose lag damper is inoperative (as
-    :func:`rotorlag.rotor.resonance.rotor_resonance`).
+    numbers (1..N) whose lag damper is inoperative, or ``dampers`` each
+    blade's damper [N m s/rad] (as :func:`rotorlag.rotor.resonance.
+    rotor_resonance`).
 
     The reference blade (``self.reference``) is the single blade's own
     model, solved or trimmed; the rotor's system (``self.mbs``) holds the
@@ -345,7 +346,8 @@ class RotorTimeDomain:
     """
 
     def __init__(self, blade, config, support, rotor_speed, collective=0.0,
-                 n_elements=9, aero=None, n_blades=None, dampers_off=()):
+                 n_elements=9, aero=None, n_blades=None, dampers_off=(),
+                 dampers=None):
         self.blade, self.config = blade, config
         self.dampers_off = tuple(dampers_off)
         self.rotor_speed = float(rotor_speed)
@@ -367,10 +369,10 @@ class RotorTimeDomain:
         self.container = exu.SystemContainer()
         self.mbs = mbs = self.container.AddSystem()
         self.models = []
-        for k in range(self.n_blades):
-            # an inoperative damper changes no static state: the trim holds
-            own = (dataclasses.replace(config, damper=False)
-                   if k + 1 in self.dampers_off else config)
+        # a damper changes no static state: the trim holds for every blade
+        configs = blade_configurations(config, self.n_blades,
+                                       self.dampers_off, dampers)
+        for own in configs:
             model = build_model(blade, own, rotor_speed, collective,
                                 n_elements, aero=aero, mbs=mbs)
             if aero is not None:
@@ -595,7 +597,8 @@ def envelope_rate(t, x, start=0.0):
 
 def time_domain_check(blade, config, support, rotor_speed, duration,
                       collective=0.0, aero=None, dampers_off=(),
-                      kick=0.01, n_elements=9, steps_per_revolution=100):
+                      kick=0.01, n_elements=9, steps_per_revolution=100,
+                      dampers=None):
     """The rotor's time domain at ``rotor_speed`` [rad/s]: the hub kicked
     sideways at ``kick`` [m/s] from the trim, integrated for ``duration``
     [s], and the growth rate of the hub's lateral motion after a third of
@@ -604,7 +607,8 @@ def time_domain_check(blade, config, support, rotor_speed, duration,
     ``growth_rate_per_s``, ``frequency_rad_s``, the records (``time_s``,
     ``hub_m`` (n, 2), ``cyclic_lag_m`` (n, 2)) and ``wall_time_s``."""
     rotor = RotorTimeDomain(blade, config, support, rotor_speed, collective,
-                            n_elements, aero, dampers_off=dampers_off)
+                            n_elements, aero, dampers_off=dampers_off,
+                            dampers=dampers)
     rotor.set_state(hub_velocity=(0.0, kick))
     res = rotor.simulate(duration, steps_per_revolution=steps_per_revolution)
     pole, _, _ = growth_rate(res.time, res.hub[:, 1], order=24,
