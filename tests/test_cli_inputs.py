@@ -11,7 +11,7 @@ import pytest
 from rotorlag.cli import build_parser, main
 
 SUBCOMMANDS = ["blade", "campbell", "trim", "hysteresis", "backbone",
-               "release", "calibrate", "study"]
+               "release", "calibrate", "study", "resonance"]
 
 
 @pytest.fixture(scope="module")
