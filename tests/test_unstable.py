@@ -66,7 +66,7 @@ def test_release_and_backbone_mark_negative_damping(monkeypatch, capsys):
                                "residual_j": 0.0},
             "potential_energy_j": 1.0, "decay": None,
             "friction_work_ratio": 0.0, "simulated_time_s": 1.0,
-            "wall_time_s": 1.0}
+            "wall_time_s": 1.0, "cautions": []}
     monkeypatch.setattr(release, "release_test", lambda *a, **k:
                         types.SimpleNamespace(to_dict=lambda: data))
     assert main(["release", "--config", "Lin", "--collective", "8",
