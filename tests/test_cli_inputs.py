@@ -11,7 +11,8 @@ import pytest
 from rotorlag.cli import build_parser, main
 
 SUBCOMMANDS = ["blade", "campbell", "trim", "hysteresis", "backbone",
-               "release", "calibrate", "study", "resonance"]
+               "release", "calibrate", "study", "resonance",
+               "equivalent"]
 
 
 @pytest.fixture(scope="module")

@@ -60,6 +60,9 @@ MAX_ITERATIONS = 60
 #: The largest tip lead amplitude accepted [m] (a tenth of the radius is
 #: far beyond any small-perturbation linearization about the trim).
 MAX_AMPLITUDE_FRACTION = 0.1
+#: The largest joint amplitude accepted [rad] (10 deg: the attachment's
+#: soft region is under a degree wide).
+MAX_JOINT_AMPLITUDE = math.radians(10.0)
 
 
 @dataclass
@@ -199,7 +202,8 @@ class _Lag:
         return found, mode, abs(self.g @ x) / abs(mode.tip_motion(0)[1])
 
 
-def backbone(blade, config, collective, amplitudes, n_elements=9):
+def backbone(blade, config, collective, amplitudes=None, n_elements=9,
+             rotor_speed=None, joint_amplitudes=None):
     """The describing-function backbone of ``config``'s lag mode (module
     docstring, docs/backbone.md).
 
@@ -213,14 +217,35 @@ def backbone(blade, config, collective, amplitudes, n_elements=9):
         Tip lead amplitudes of the lag motion [m].
     n_elements : int
         Flexible beam elements.
+    rotor_speed : float, optional
+        Omega [rad/s] (default the blade's).
+    joint_amplitudes : array_like, optional
+        Joint amplitudes [rad] instead of ``amplitudes`` (a free joint
+        only): the tip amplitude follows from the mode.
 
     Returns
     -------
     BackboneResult
     """
     check_collective_deg(math.degrees(collective))
-    amplitudes = check_amplitudes(amplitudes, blade.radius)
-    model = build_model(blade, config, None, collective, n_elements,
+    if joint_amplitudes is not None:
+        if amplitudes is not None:
+            raise InputError.of("joint_amplitudes", list(joint_amplitudes),
+                                "give amplitudes or joint_amplitudes, not "
+                                "both")
+        joint_amplitudes = np.asarray(joint_amplitudes, float)
+        if joint_amplitudes.ndim != 1 or not len(joint_amplitudes) or not (
+                np.all(np.isfinite(joint_amplitudes))
+                and np.all(joint_amplitudes > 0)
+                and np.all(joint_amplitudes <= MAX_JOINT_AMPLITUDE)):
+            raise InputError.of(
+                "joint_amplitudes", joint_amplitudes.tolist(),
+                f"expected positive joint amplitudes up to "
+                f"{math.degrees(MAX_JOINT_AMPLITUDE):g} deg [rad]")
+        amplitudes = np.full(len(joint_amplitudes), np.nan)
+    else:
+        amplitudes = check_amplitudes(amplitudes, blade.radius)
+    model = build_model(blade, config, rotor_speed, collective, n_elements,
                         aero=AeroSettings())
     hover_trim(blade, collective, model=model)
     root = model.root
@@ -228,6 +253,10 @@ def backbone(blade, config, collective, amplitudes, n_elements=9):
     tangent_dict = {"frequency_hz": float(tangent.frequency_hz[lag]),
                     "damping_ratio": float(tangent.damping_ratio[lag])}
     n = len(amplitudes)
+    if joint_amplitudes is not None and not root.free_joint:
+        raise InputError.of("joint_amplitudes", joint_amplitudes.tolist(),
+                            f"configuration '{config.name}' has no free "
+                            f"lag joint")
     if not root.free_joint:
         shape = tangent.shape("lag1", normalize="lag")
         return BackboneResult(
@@ -241,10 +270,16 @@ def backbone(blade, config, collective, amplitudes, n_elements=9):
     s = tangent.eigenvalues[lag]
     joint_per_tip = None
     rows, shapes = [], []
-    for amplitude in amplitudes:
-        row = _fixed_point(system, root, bias, amplitude, joint_per_tip, s)
+    for i, amplitude in enumerate(amplitudes):
+        if joint_amplitudes is not None:
+            row = _at_joint_amplitude(system, root, bias,
+                                      joint_amplitudes[i], s)
+            amplitudes[i] = row["tip"]
+        else:
+            row = _fixed_point(system, root, bias, amplitude, joint_per_tip,
+                               s)
+            joint_per_tip = row["joint"] / amplitude
         s, mode = row.pop("eigenvalue"), row.pop("mode")
-        joint_per_tip = row["joint"] / amplitude
         shapes.append(mode.shape(mode.labels[0], normalize="lag"))
         rows.append(row)
 
@@ -257,6 +292,29 @@ def backbone(blade, config, collective, amplitudes, n_elements=9):
         column("damping_ratio"), column("joint"), sticking,
         column("k_eq"), column("loss"), column("iterations"), tangent_dict,
         bias, model.rotor_speed, shapes, centre=column("centre"))
+
+
+def _at_joint_amplitude(system, root, bias, a, s):
+    """Lag eigenvalue and tip lead amplitude at the joint amplitude ``a``
+    [rad]: the frequency of the describing function iterated to the
+    eigenvalue's (from ``s``)."""
+    for iteration in range(1, MAX_ITERATIONS + 1):
+        eq = root.describing(a, abs(s.imag), bias, system.static_stiffness)
+        new, mode, ratio = system.eigen(
+            eq.k_eq, eq.loss_stiffness / abs(s.imag), s)
+        done = abs(new - s) <= TOLERANCE * abs(s)
+        s = new
+        if done:
+            break
+    else:
+        raise RuntimeError(f"the lag frequency at the joint amplitude "
+                           f"{math.degrees(a):.4g} deg did not converge in "
+                           f"{MAX_ITERATIONS} iterations")
+    return {"joint": float(a), "tip": a / ratio,
+            "frequency_hz": abs(s) / (2 * math.pi),
+            "damping_ratio": -s.real / abs(s), "sticking": eq.sticking,
+            "k_eq": eq.k_eq, "loss": eq.loss_stiffness, "centre": eq.centre,
+            "iterations": iteration, "eigenvalue": s, "mode": mode}
 
 
 def _fixed_point(system, root, bias, amplitude, joint_per_tip, s):

@@ -25,7 +25,7 @@ from rotorlag.errors import InputError
 #: The commands in the order of ``rotorlag --help``; a new command is a
 #: module of this package and its name here.
 COMMANDS = ("blade", "campbell", "trim", "hysteresis", "backbone", "release",
-            "calibrate", "study", "resonance")
+            "calibrate", "study", "resonance", "equivalent")
 
 #: Function arguments whose command-line option is not ``--`` + the name.
 OPTIONS = {"collectives_deg": "--collective", "forces_n": "--force",
