@@ -136,7 +136,7 @@ def check_amplitudes(amplitudes, radius, option="amplitudes"):
     return values
 
 
-class _Lag:
+class LagSystem:
     """The linearized blade about its trim with the joint's stiffness
     split off: ``K0``, ``D`` and the joint direction ``g`` on independent
     coordinates (``K = K0 + k g g^T``).
@@ -266,7 +266,7 @@ def backbone(blade, config, collective, amplitudes=None, n_elements=9,
             np.zeros(n, int), tangent_dict, None, model.rotor_speed,
             [shape] * n)
     bias = root.angle(model)
-    system = _Lag(model)
+    system = LagSystem(model)
     s = tangent.eigenvalues[lag]
     joint_per_tip = None
     rows, shapes = [], []
