@@ -123,7 +123,11 @@ def test_trim_of_default_rotor_through_zero_thrust():
             math.copysign(math.sqrt(abs(row.ct) / 2), row.ct), rel=1e-4)
     zero, low, near = rows
     assert zero.thrust_n < low.thrust_n < 0 < near.thrust_n
-    assert -20e3 < zero.thrust_n
+    # REGRESSION PINS (measured at 1e3359d: -12891, -31.9, 2046.0 N; 1e-4
+    # relative, 0.1 N at 6 deg where it passes through zero: converged
+    # trims)
+    assert [r.thrust_n for r in rows] == pytest.approx(
+        [-12890.6, -31.86, 2046.0], rel=1e-4, abs=0.1)
     assert zero.pitch_75_deg == pytest.approx(-6.0)
     assert zero.thrust_note.startswith("negative thrust")
     assert near.thrust_note.startswith("thrust near zero")
@@ -185,15 +189,21 @@ def test_trim_outputs_of_default_rotor():
     # docs/aerodynamics.md). The elastic blade gives 18.5 kN there (its
     # nose-down twist of 2.3 deg; the blade's torsion data are not public),
     # the same blade rigid in torsion 25.3 kN: the flight lies between.
+    # The flight's 21.6 kN validates the bracket (elastic below, rigid in
+    # torsion above); the elastic blade's own numbers are REGRESSION PINS
+    # (measured at 1e3359d: 18465 N, tip twist -2.313 deg, 271.15 kW; held
+    # to 1e-4, the trim converges far tighter)
     blade = default_blade()
     result = hover_trim(blade, math.radians(14.22))
     data = result.to_dict()
-    assert 0.8 < data["thrust_n"] / 21.6e3 < 1.0
+    assert data["thrust_n"] < 21.6e3
+    assert data["thrust_n"] == pytest.approx(18465.0, rel=1e-4)
     structure = blade.structure
     rigid = blade.replace(structure=structure.replace(
         torsion_stiffness=100 * structure.torsion_stiffness))
     assert hover_trim(rigid, math.radians(14.22)).thrust_n > 21.6e3
-    assert -3.0 < data["tip_twist_deg"] < -1.5
+    assert data["tip_twist_deg"] == pytest.approx(-2.313, abs=1e-3)
+    assert data["power_w"] == pytest.approx(271150.0, rel=1e-4)
     assert data["ct"] == pytest.approx(2 * data["inflow_ratio"]**2, rel=1e-6)
     # momentum power plus profile power: C_P = kappa lambda C_T + sigma
     # c_d0 / 8 with kappa ~ 1.1-1.3 for this blade (twist, non-ideal
@@ -210,6 +220,12 @@ def test_trim_outputs_of_default_rotor():
     assert data["joint_angle_deg"] is None
 
 
+@pytest.mark.validation(
+    reference='rigid flapping, Re(s) = -gamma Omega / 16 (gamma 5.0 '
+              'published)',
+    quantity='flap1 damping of the default elastic blade, 14 deg, hover',
+    tolerance='3 %',
+    achieved='0.8 %')
 def test_aerodynamic_damping_appears_in_campbell():
     from rotorlag.inputs.blade import default_blade
     from rotorlag.analysis.modal import campbell
@@ -219,9 +235,17 @@ def test_aerodynamic_damping_appears_in_campbell():
     # drag's alone)
     res = campbell(blade, [30.0, 44.4], math.radians(14), n_modes=3,
                    aero=AeroSettings())
-    flap = res.damping_ratio[res.labels.index("flap1")]
-    # Lock number 5: flap damping ~ gamma / (16 nu) ~ 0.28 at nominal
-    assert 0.15 < flap[-1] < 0.4
+    i = res.labels.index("flap1")
+    flap = res.damping_ratio[i]
+    # Rigid flapping (docs/references.md section 3): Re(s) = -gamma Omega
+    # / 16 with the published Lock number 5.0 (Heffley, Table III-1), i.e.
+    # zeta |s| = 13.875 rad/s at nominal speed. The elastic blade's flap
+    # mode with its flexure is not the rigid blade: measured +0.8 % here
+    # (-0.6 %, +2.3 % and -4.9 % at 0, 8 and 20 deg, where the coupling with
+    # lag and torsion grows), held to 3 %. Damping ratio -Re(s)/|s|: read
+    # as -Re(s)/Im(s) it would be 4.3 % larger at zeta 0.28
+    s_abs = 2 * math.pi * res.frequency_hz[i, -1]
+    assert flap[-1] * s_abs == pytest.approx(5.0 * 44.4 / 16, rel=0.03)
     vacuo = campbell(blade, [30.0, 44.4], math.radians(14), n_modes=3)
     lag = res.damping_ratio[res.labels.index("lag1")]
     lag_vacuo = vacuo.damping_ratio[vacuo.labels.index("lag1")]
@@ -372,8 +396,12 @@ def test_trim_does_not_accept_a_folded_branch(tmp_path):
         'aero = "a.csv"\n')
     blade = load_blade(tmp_path / "b.toml")
     trim = hover_trim(blade, math.radians(10))
+    # REGRESSION PINS (measured at 1e3359d; 1e-4, the trim converges far
+    # tighter): the small-deflection branch's 6440.5 N and -2.446 deg (the
+    # folded one twisted the tip by -122 deg)
     assert abs(trim.tip_twist_deg) < 5 and abs(trim.tip_lag_m) < 0.1
-    assert 4e3 < trim.thrust_n < 9e3          # measured 6440 N
+    assert trim.thrust_n == pytest.approx(6440.5, rel=1e-4)
+    assert trim.tip_twist_deg == pytest.approx(-2.446, abs=1e-3)
     assert trim.inflow_ratio == pytest.approx(math.sqrt(trim.ct / 2),
                                               rel=1e-5)
 

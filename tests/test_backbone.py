@@ -71,9 +71,12 @@ def test_joint_amplitude_follows_the_mode_shape(blade, configs):
     assert ratio[1] == pytest.approx(ratio[0], rel=1e-9)
     # a rigid lag rotation about the pivot moves the tip by (R - pivot)
     # per radian; the blade's own bending adds tip motion, so the joint
-    # turns less than that
+    # turns less than that: 0.16994 rad per m (REGRESSION PIN, measured at
+    # 1e3359d; 1e-4: a ratio of a converged mode shape), 0.766 of the
+    # rigid rotation's 0.22173
     pivot = configs["ModNoFrict"].rom.pivot
-    assert 0.0 < ratio[0] < 1.0 / (blade.radius - pivot)
+    assert ratio[0] < 1.0 / (blade.radius - pivot)
+    assert ratio[0] == pytest.approx(0.16994, rel=1e-4)
 
 
 def test_linear_spring_cycle_stays_centred():
@@ -130,8 +133,15 @@ def test_result_schema_and_plot(blade, configs, tmp_path):
         assert key in d
     assert d["config"] == "Mod" and d["collective_deg"] == pytest.approx(10)
     assert len(d["frequency_hz"]) == 2
-    # the joint slides more at the larger amplitude
-    assert d["sticking_fraction"][1] < d["sticking_fraction"][0]
+    # the joint slides more at the larger amplitude: all sliders stuck over
+    # 0.594 and 0.121 of the cycle, at 4.0513 and 3.4382 Hz, zeta 0.02916
+    # and 0.06877 (REGRESSION PINS, measured at 1e3359d; 1e-4 and 1e-3:
+    # converged describing-function fixed points)
+    assert d["sticking_fraction"] == pytest.approx([0.59399, 0.12114],
+                                                   rel=1e-3)
+    assert d["frequency_hz"] == pytest.approx([4.05126, 3.43821], rel=1e-4)
+    assert d["damping_ratio"] == pytest.approx([0.029160, 0.068765],
+                                               rel=1e-3)
     result.plot(tmp_path / "bb.png")
     assert (tmp_path / "bb.png").stat().st_size > 10_000
 
@@ -154,9 +164,17 @@ def test_map_over_collective_and_amplitude(blade, configs, tmp_path):
     lin = [r["frequency_hz"] for r in rows if r["config"] == "Lin"
            and r["collective_deg"] == 8.0]
     assert lin[0] == lin[1] == lin[2]
-    mod = [r["frequency_hz"] for r in rows if r["config"] == "Mod"
+    mod = [r for r in rows if r["config"] == "Mod"
            and r["collective_deg"] == 14.0]
-    assert mod[1] < mod[0]
+    # at 2 mm the sliders stick over the whole cycle: the backbone is the
+    # tangent linearization (4.10770 Hz, test_small_amplitude_is_the_
+    # tangent_linearization; measured 1e-10 apart); beyond, the frequency
+    # falls as they slip: REGRESSION PINS (measured at 1e3359d; 1e-4, 1e-3
+    # for the sticking share)
+    assert [r["sticking_fraction"] for r in mod] == pytest.approx(
+        [1.0, 0.21760, 0.084163], rel=1e-3)
+    assert [r["frequency_hz"] for r in mod] == pytest.approx(
+        [4.10770, 3.67899, 3.34395], rel=1e-4)
     paths = write_backbone_map(tmp_path, rows)
     assert paths["table"].read_text().count("\n") == 13
     assert paths["figure"].stat().st_size > 10_000
@@ -180,7 +198,13 @@ def test_release_overlay(blade, configs, tmp_path):
     both = with_releases(result, blade, configs["ModLinStiff"], [150.0],
                          decay_periods=5)
     rows = both.to_dict()["releases"]["150"]
-    assert len(rows) >= 3 and rows[0]["amplitude_m"] > rows[-1]["amplitude_m"]
+    # four cycles in 5 periods, amplitudes falling, frequencies rising as
+    # the sliders stick more (REGRESSION PINS, measured at 1e3359d; 1e-3:
+    # per-cycle peaks of a deterministic record)
+    assert [r["amplitude_m"] for r in rows] == pytest.approx(
+        [0.020774, 0.016628, 0.012880, 0.0096090], rel=1e-3)
+    assert [r["frequency_hz"] for r in rows] == pytest.approx(
+        [3.68145, 3.70773, 3.74905, 3.79264], rel=1e-3)
     assert not result.releases            # the original is left as it was
     both.plot(tmp_path / "overlay.png")
     assert (tmp_path / "overlay.png").exists()

@@ -44,9 +44,26 @@ def test_blade_summary_plot_and_bmodes(capsys, tmp_path):
     data = json.loads(out)
     assert data["flap_inertia_kg_m2"] == pytest.approx(219.5, rel=1e-3)
     assert data["lock_number"] == pytest.approx(5.0, abs=0.05)
+    # the modes at nominal speed, zero collective, in vacuo: the published
+    # Bo105 values the default blade is tuned to (lag1 0.67, flap1 1.12,
+    # torsion1 3.50/rev, REFERENCES section 2; tools/make_default_blade.py
+    # holds them to 1e-5)
+    modes = {m["label"]: m["frequency_per_rev"] for m in data["modes"]}
     assert data["modes"][0]["label"] == "lag1"
-    assert (tmp_path / "bm" / "bo105-class.bmi").exists()
-    assert (tmp_path / "b.png").exists()
+    assert [modes["lag1"], modes["flap1"], modes["torsion1"]] == \
+        pytest.approx([0.67, 1.12, 3.50], rel=1e-5)
+    # the exported deck reads back as the same rotor: the point masses are
+    # smeared conserving mass and inertia (mass measured 1.5e-11 apart,
+    # flap inertia 2.6e-5: the smeared top hats' own inertia about their
+    # centre, resampled)
+    from rotorlag.inputs.bmodes import load_bmodes_blade
+    deck = load_bmodes_blade(tmp_path / "bm" / "bo105-class.bmi")
+    assert deck.radius == data["radius_m"]
+    assert deck.rotor_speed == pytest.approx(44.4, rel=1e-9)
+    assert deck.mass == pytest.approx(data["mass_kg"], rel=1e-9)
+    assert deck.flap_inertia == pytest.approx(data["flap_inertia_kg_m2"],
+                                              rel=1e-4)
+    assert (tmp_path / "b.png").stat().st_size > 1000
 
 
 @pytest.mark.parametrize("argv, words", [
@@ -129,9 +146,23 @@ def test_calibrate_writes_a_usable_configuration(capsys, tmp_path):
     code, out, _ = run(capsys, "hysteresis", "--configs", str(toml),
                        "--config", "Mod", "--axial-force", str(axial),
                        "--amplitudes", "1000", "--json")
-    assert code == 0 and json.loads(out)["loops"][0]["friction_work_j"] > 0
+    assert code == 0
+    # its sliders' work over the cycle is Masing's closed form of the
+    # calibrated sliders at the joint's half range (as at the flight load,
+    # test_hysteresis_at_the_flight_axial_load)
+    loop = json.loads(out)["loops"][0]
+    half_range = 0.5 * np.ptp(loop["joint_angle_rad"])
+    masing = iwan_equivalent(attachment.friction, half_range,
+                             slip=slip).energy_per_cycle(half_range)
+    assert loop["friction_work_j"] == pytest.approx(masing, rel=1e-6)
 
 
+@pytest.mark.validation(
+    reference="Masing's rule, sum 4 s (a - s / k) over the slipping sliders",
+    quantity="the sliders' work over a quasi-static cycle at the flight "
+             "axial load",
+    tolerance='1e-6',
+    achieved='1e-14')
 def test_hysteresis_at_the_flight_axial_load(capsys):
     # the component test of docs/attachment.md, not rotating, under the
     # centrifugal load of the rotor (it ended in "static equilibrium not
@@ -145,7 +176,20 @@ def test_hysteresis_at_the_flight_axial_load(capsys):
         loops[config] = json.loads(out)["loops"][0]
     mod, nofrict = loops["Mod"], loops["ModNoFrict"]
     assert mod["area_j"] == pytest.approx(mod["friction_work_j"], rel=0.01)
-    assert mod["friction_work_j"] > 0.5
+    # the sliders' work over the closed cycle is Masing's closed form for
+    # the Iwan sliders, sum 4 s_i (a - s_i / k_i) over the slipping ones,
+    # at the joint's half range a and the slip torques mu N lever at this
+    # axial load (measured 1e-14 apart: the quasi-static path turns at the
+    # cycle's extremes, so each slider's loop is a parallelogram)
+    import numpy as np
+    from rotorlag.inputs.configurations import load_configurations
+    from rotorlag.physics.describing import iwan_equivalent
+    attachment = load_configurations()["Mod"].attachment()
+    half_range = 0.5 * np.ptp(mod["joint_angle_rad"])
+    masing = iwan_equivalent(attachment.friction, half_range,
+                             slip=attachment.slip_torques(123868.0)
+                             ).energy_per_cycle(half_range)
+    assert mod["friction_work_j"] == pytest.approx(masing, rel=1e-6)
     # without sliders the loop closes on the elastic curve
     assert nofrict["friction_work_j"] == 0.0
     assert abs(nofrict["area_j"]) < 1e-3 * mod["area_j"]
@@ -171,7 +215,10 @@ def test_campbell_of_a_configuration(capsys):
     # in vacuo the pivot offset's lead moment pushes the joint into its stiff
     # regime, still softer than the clamped blade (0.67/rev)
     nu = lag["frequency_hz"][0] * 2 * 3.141592653589793 / 44.4
-    assert 0.4 < nu < 0.67
+    # REGRESSION PIN (measured at 1e3359d: 0.48404/rev, 1e-4: an
+    # eigenvalue of a converged static state)
+    assert nu == pytest.approx(0.48404, rel=1e-4)
+    assert nu < 0.67
 
 
 def test_trim_json(capsys, tmp_path):
@@ -185,10 +232,17 @@ def test_trim_json(capsys, tmp_path):
         math.sqrt(data["ct"] / 2), rel=1e-3)
     tip_speed = 44.4 * 4.91
     induced_power = data["thrust_n"] * data["inflow_ratio"] * tip_speed
-    assert induced_power < data["power_w"] < 1.5 * induced_power
-    # the steady drag and pivot-offset moments turn the joint by a fraction
-    # of a degree (Table 1: 0.51 deg at 8 deg)
-    assert 0 < abs(data["joint_angle_deg"]) < 1.0
+    assert induced_power < data["power_w"]
+    # REGRESSION PINS (measured at 1e3359d; 1e-4, the trim's tolerance is
+    # far below): thrust 17794 N, power 259.78 kW, 1.491 times the induced
+    # power (profile power and non-uniform loading)
+    assert data["thrust_n"] == pytest.approx(17794.0, rel=1e-4)
+    assert data["power_w"] == pytest.approx(259780.0, rel=1e-4)
+    # the relaxed trim of Mod is ModNoFrict's, whose sweep angle at 14 deg
+    # is the paper's Table 1 value, 0.0456 deg (tuned: the spring's soft
+    # centre is solved from Table 1, so a pin to the tuning's 1e-3 deg as in
+    # tests/test_configurations.py, measured 0.04526)
+    assert data["joint_angle_deg"] == pytest.approx(0.0456, abs=1e-3)
     assert (tmp_path / "t.png").stat().st_size > 1000
     code, out, _ = run(capsys, "trim", "--collective", "8", "--json")
     assert code == 0 and json.loads(out)["joint_angle_deg"] is None
@@ -223,9 +277,11 @@ def test_release_json(capsys, tmp_path):
         data["frequency_hz"], rel=0.03)
     assert data["frequency_per_rev"] == pytest.approx(
         data["frequency_hz"] * 2 * math.pi / 44.4, rel=1e-9)
-    # the sliders take a share of the initial energy; the record is the
-    # identification window (no --decay) of 1.5 of the motion's periods
-    assert 0 < data["friction_work_ratio"] < 1
+    # the sliders take a share of the initial energy (REGRESSION PIN,
+    # measured at 1e3359d: 0.50286, held to 1e-3: rounding moves it by
+    # 1e-6); the record is the identification window (no --decay) of 1.5
+    # of the motion's periods
+    assert data["friction_work_ratio"] == pytest.approx(0.50286, rel=1e-3)
     assert data["decay"] is None
     assert data["window_s"] <= data["simulated_time_s"] < \
         1.1 * data["window_s"]
@@ -262,6 +318,27 @@ def test_study_backbone_only_writes_the_map(capsys, tmp_path):
                  "--workers", "1", "--out", str(out)]) == 0
     rows = list(csv.DictReader(open(out / "backbone.csv")))
     assert len(rows) == 8 and all(r["status"] == "ok" for r in rows)
+    by = {(r["config"], float(r["collective_deg"]), float(r["amplitude_m"])):
+          r for r in rows}
+    for r in rows:
+        assert float(r["frequency_per_rev"]) == pytest.approx(
+            float(r["frequency_hz"]) * 2 * math.pi / 44.4, rel=1e-9)
+    # Lin's backbone is its lag mode at every amplitude
+    # (tests/test_backbone.py), whose linearization at 8 and 20 deg gives
+    # 4.73520 and 4.52006 Hz; ModNoFrict's frequency moves with amplitude
+    # through its nonlinear spring. REGRESSION PINS (measured at 1e3359d;
+    # 1e-5 and 1e-4: eigenvalues and fixed points of converged describing
+    # functions, which rounding moves by 1e-9)
+    for deg, f in ((8.0, 4.73520), (20.0, 4.52006)):
+        for a in (0.01, 0.1):
+            assert float(by[("Lin", deg, a)]["frequency_hz"]) == \
+                pytest.approx(f, rel=1e-5)
+    for key, f in ((("ModNoFrict", 8.0, 0.01), 3.25577),
+                   (("ModNoFrict", 8.0, 0.1), 3.27120),
+                   (("ModNoFrict", 20.0, 0.01), 3.39082),
+                   (("ModNoFrict", 20.0, 0.1), 3.31564)):
+        assert float(by[key]["frequency_hz"]) == pytest.approx(f, rel=1e-4)
+        assert by[key]["sticking_fraction"] == ""
     assert (out / "backbone_map.png").exists()
     assert not (out / "summary.csv").exists()     # no release tests
     assert "0 failed" in capsys.readouterr().out

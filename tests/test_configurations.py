@@ -49,7 +49,9 @@ def test_lin2_matches_mod_release_frequency(configs):
     blade = default_blade()
     lin2 = configs["Lin2"]
     factor = lin2_factor(blade, lin2)
-    assert 0 < factor < 1
+    # REGRESSION PIN (measured at 1e3359d: 0.19499; brentq's xtol 1e-4 in
+    # log factor, so 2e-4): the root softened to a fifth
+    assert factor == pytest.approx(0.19499, rel=2e-4)
     collective = lin2.match_collective
     # Lin2's linearized lag frequency about the trim equals the frequency
     # identified from Mod's release test at the match point (8 deg, 150 N:
@@ -231,7 +233,11 @@ def test_the_wide_set_has_table_1_and_lower_frequencies_at_large_amplitude():
                           steps_per_period=100).to_dict()["fit"]
              ["frequency_hz"] for force in (150.0, 1000.0)]
         ratio[name] = f[1] / f[0]
-    assert ratio["wide"] < 0.995 and ratio["broad"] > 1.02
+    # REGRESSION PINS (measured at 1e3359d: 0.97451 and 1.03584); the
+    # numpy kernels (ROTORLAG_COMPILED=0) move the wide set's ratio by
+    # 9e-5 (its sliders' stick-slip events), so 1e-3
+    assert ratio["wide"] == pytest.approx(0.97451, abs=1e-3)
+    assert ratio["broad"] == pytest.approx(1.03584, abs=1e-3)
 
 
 def test_the_backlash_set_is_physical_and_its_joint_lags_the_tip():
@@ -265,7 +271,10 @@ def test_the_backlash_set_is_physical_and_its_joint_lags_the_tip():
         growth[name] = (runs[1]["joint_range_deg"] / runs[0]["joint_range_deg"]
                         / (runs[1]["tip_lead_range_m"]
                            / runs[0]["tip_lead_range_m"]))
-    assert growth["backlash"] < 0.6 and growth["default"] > 0.9, growth
+    # REGRESSION PINS (measured at 1e3359d, 0.47179 and 1.06183; rounding
+    # moves them by 1e-10): 1e-3
+    assert growth["backlash"] == pytest.approx(0.47179, abs=1e-3), growth
+    assert growth["default"] == pytest.approx(1.06183, abs=1e-3), growth
 
 
 def test_joint_locked_at_the_trim_angle_keeps_the_trim_state():

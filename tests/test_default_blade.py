@@ -87,6 +87,13 @@ def test_lag_mode_coupling_changes_sign_with_collective(blade):
     assert flap[8] > 0 > flap[20]
     assert abs(flap[11]) < 0.25 * min(abs(flap[8]), abs(flap[20]))
     assert mode[20]["frequency_hz"] < mode[8]["frequency_hz"]
+    # the measured numbers as REGRESSION PINS (at 1e3359d; 1e-3 relative,
+    # 1e-5 absolute at 11 deg where the ratio passes through zero: mode
+    # shapes of converged trims, which rounding moves by 1e-8)
+    assert [flap[8], flap[11], flap[20]] == pytest.approx(
+        [0.052804, 0.0074603, -0.18163], rel=1e-3, abs=1e-5)
+    assert [mode[d]["frequency_hz"] for d in (8, 11, 20)] == pytest.approx(
+        [4.73520, 4.71810, 4.52006], rel=1e-5)
 
 
 def test_campbell_tracks_and_labels(blade):

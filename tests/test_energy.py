@@ -183,7 +183,14 @@ def test_release_energy_residual_is_small_and_second_order():
     d = fine["dissipated_j"]
     assert d["friction"] > 0 and d["structural_damping"] > 0
     assert d["aerodynamic"] > 0                          # lag damping
-    assert 0 < fine["friction_share_of_dissipation"] < 1
+    # the share is friction over all three (REGRESSION PIN of the numbers,
+    # measured at 1e3359d: 1.6247, 0.11356, 0.19951 J, share 0.83844; 1e-3:
+    # rounding moves friction results by 1e-4)
+    assert fine["friction_share_of_dissipation"] == pytest.approx(
+        d["friction"] / sum(d.values()), rel=1e-12)
+    assert fine["friction_share_of_dissipation"] == pytest.approx(
+        0.83844, rel=1e-3)
+    assert d["friction"] == pytest.approx(1.6247, rel=1e-3)
     # the balance's friction work is the one the release test reports
     assert d["friction"] == pytest.approx(runs[1].friction_work[-1],
                                           rel=1e-9)

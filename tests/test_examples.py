@@ -24,8 +24,20 @@ def run_case(script, out, monkeypatch):
 
 def test_case_campbell_default(tmp_path, monkeypatch, capsys):
     run_case("campbell_default.py", tmp_path, monkeypatch)
-    assert (tmp_path / "campbell_10deg.csv").exists()
-    assert "lag1" in capsys.readouterr().out
+    # at zero collective and nominal speed, in vacuo, the modes are the
+    # published Bo105 values the blade is tuned to (lag1 0.67, flap1 1.12,
+    # torsion1 3.50/rev, REFERENCES section 2; tuned to 1e-5), printed to
+    # three decimals
+    out = capsys.readouterr().out
+    at_zero = out.split("collective 0 deg")[1].split("collective 10 deg")[0]
+    nu = {m: float(v) for m, v in re.findall(r"(\w+\d)\s+\S+ Hz\s+(\S+)/rev",
+                                             at_zero)}
+    assert [nu["lag1"], nu["flap1"], nu["torsion1"]] == pytest.approx(
+        [0.67, 1.12, 3.50], abs=5e-4)
+    # the table: the five speeds of --fast, 0 to 1.2 x nominal
+    table = np.loadtxt(tmp_path / "campbell_10deg.csv", delimiter=",",
+                       skiprows=1)
+    assert table[:, 0] == pytest.approx(np.linspace(0, 1.2 * 44.4, 5))
 
 
 def test_case_lin_validation(tmp_path, monkeypatch):
@@ -37,6 +49,21 @@ def test_case_lin_validation(tmp_path, monkeypatch):
     assert (tmp_path / "lin_validation.png").exists()
 
 
+#: The --fast sweep (8 and 20 deg, 150 N, 1.5 periods of 60 steps, until
+#: decay for 6 periods at most) of each case: fit frequency [Hz], fit
+#: damping ratio, friction work ratio until decay at 8 and 20 deg.
+#: REGRESSION PINS, measured at 1e3359d (the case scripts as below); the
+#: numpy kernels (ROTORLAG_COMPILED=0) move them by 1e-9: held to 1e-4 in
+#: frequency, 1e-3 in damping and friction work.
+SWEEP = {"Lin": ((4.72894, 0.00080263, None), (4.52321, 0.038940, None)),
+         "Lin2": ((3.74764, 0.0024074, None), (3.69135, 0.020069, None)),
+         "Mod": ((3.70784, 0.055181, 0.76565), (3.77057, 0.050820, 0.43776)),
+         "ModNoFrict": ((3.23171, 0.0034825, None),
+                        (3.38757, 0.019616, None)),
+         "ModLinStiff": ((3.62059, 0.074723, 0.73349),
+                         (3.60092, 0.080217, 0.53681))}
+
+
 @pytest.mark.parametrize("script,config", [
     ("lin.py", "Lin"), ("lin2.py", "Lin2"), ("mod.py", "Mod"),
     ("mod_nofrict.py", "ModNoFrict"), ("mod_linstiff.py", "ModLinStiff")])
@@ -45,7 +72,32 @@ def test_case_configuration_sweep(script, config, tmp_path, monkeypatch):
     rows = list(csv.DictReader(open(tmp_path / "summary.csv")))
     assert [r["config"] for r in rows] == [config, config]
     assert all(r["status"] == "ok" for r in rows)
-    assert all(0.3 < float(r["frequency_per_rev"]) < 0.8 for r in rows)
+    for row, (f, zeta, ratio) in zip(rows, SWEEP[config]):
+        assert float(row["fit_frequency_hz"]) == pytest.approx(f, rel=1e-4)
+        assert float(row["fit_damping_ratio"]) == pytest.approx(zeta,
+                                                                rel=1e-3)
+        if ratio is None:
+            assert row["friction_work_ratio_decay"] == ""
+        else:
+            assert float(row["friction_work_ratio_decay"]) == \
+                pytest.approx(ratio, rel=1e-3)
+            # continued until decay: the 6-period cap ends it (to a step)
+            assert row["decay_stop"] == "cap"
+            assert float(row["decay_periods"]) == pytest.approx(6.0,
+                                                                abs=0.02)
+    if config in ("Lin", "Lin2"):
+        # linear: the release is the linearization's lag mode (the time
+        # domain against the eigenvalue: measured 0.07-0.13 % over 1.5
+        # periods, held to 0.5 %)
+        for row in rows:
+            assert float(row["fit_frequency_hz"]) == pytest.approx(
+                float(row["linearized_frequency_hz"]), rel=5e-3)
+    if config == "Lin2":
+        # Lin2's lag mode at its match point (8 deg) is Mod's three-period
+        # release frequency at 8 deg, 150 N (tests/test_configurations.py
+        # checks the match to 1e-3): 3.7517 Hz, a REGRESSION PIN (1e-4)
+        assert float(rows[0]["linearized_frequency_hz"]) == pytest.approx(
+            3.7517, rel=1e-4)
     assert (tmp_path / "fig19_frequency.png").exists()
     assert (tmp_path / "table1.csv").exists() == (config == "ModNoFrict")
 
@@ -59,12 +111,12 @@ def test_case_compare(tmp_path, monkeypatch):
     assert "Lin has the highest frequency" in text
     table = list(csv.DictReader(open(tmp_path / "table1.csv")))
     # Table 1 (ModNoFrict trim sweep angle) as the report writes it:
-    # regression pins at the tuned 8 and 20 deg values (not validation,
-    # tests/test_configurations.py)
-    assert float(table[0]["sweep_angle_deg"]) == pytest.approx(0.509,
-                                                               abs=0.02)
-    assert float(table[-1]["sweep_angle_deg"]) == pytest.approx(-0.515,
-                                                                abs=0.02)
+    # regression pins at the paper's values, to which the spring is tuned
+    # (not validation, tests/test_configurations.py: measured 3e-4 deg off)
+    assert float(table[0]["sweep_angle_deg"]) == pytest.approx(0.5089,
+                                                               abs=1e-3)
+    assert float(table[-1]["sweep_angle_deg"]) == pytest.approx(-0.5152,
+                                                                abs=1e-3)
 
 
 NOTEBOOKS = sorted((TOP / "notebooks").glob("*.ipynb"))
@@ -111,12 +163,16 @@ def test_notebook_outputs_are_current(path, executed):
 
 def test_notebook_default_blade_physics(executed):
     text = "".join(printed(executed["01_default_blade.ipynb"]))
-    # the tuned default blade at 1.2 x nominal speed, 8 deg: the Bo105's
-    # soft-in-plane lag mode (0.6-0.75/rev, docs/references.md) below flap1
-    lag = float(re.search(r"lag1\s+(\S+)/rev", text).group(1))
-    flap = float(re.search(r"flap1\s+(\S+)/rev", text).group(1))
-    assert 0.6 < lag < 0.75 and 1.0 < flap < 1.2
-    assert "torsion1" in text
+    # the default blade at nominal speed, 8 deg, in vacuo: the Bo105's
+    # soft-in-plane lag mode below flap1, at the published values the
+    # blade is tuned to at zero collective (lag1 0.67, flap1 1.12,
+    # torsion1 3.50/rev, docs/references.md; tuned to 1e-5); at 8 deg the
+    # collective's flap-lag coupling moves lag1 by -0.3 %, flap1 by +0.1 %
+    # (printed 0.668, 1.121, 3.502): held to 0.5 %
+    nu = {m: float(re.search(m + r"\s+(\S+)/rev", text).group(1))
+          for m in ("lag1", "flap1", "torsion1")}
+    assert [nu["lag1"], nu["flap1"], nu["torsion1"]] == pytest.approx(
+        [0.67, 1.12, 3.50], rel=5e-3)
 
 
 def test_notebook_release_and_study_physics(executed):
@@ -165,7 +221,10 @@ def test_notebook_own_rotor_physics(executed):
     residual = float(re.search(r"balance residual (\S+)%", text).group(1))
     assert abs(residual) < 1.0
     lag = float(re.search(r"lag (\S+)/rev", text).group(1))
-    assert 0.3 < lag < float(by_count[36]["lag1"])  # the joint softens it
+    # the joint softens it: 0.4845/rev against the clamped 0.588
+    # (REGRESSION PIN, measured at 1e3359d, to the printed digit)
+    assert lag < float(by_count[36]["lag1"])
+    assert lag == pytest.approx(0.4845, abs=1e-4)
 
 
 def test_notebook_root_attachment_physics(executed):

@@ -114,8 +114,11 @@ def test_lag_mode_is_the_continuation_of_the_in_vacuo_lag_mode(blade,
     per_rev = res.frequency_per_rev[i]
     vacuo = modal_analysis(blade, collective=THETA)
     assert vacuo.labels[0] == "lag1"
-    assert 0.5 < per_rev < 0.8               # in vacuo 0.64/rev
-    assert abs(per_rev / vacuo.frequency_per_rev[0] - 1) < 0.1
+    # 0.6463/rev with air, 0.6421/rev in vacuo (REGRESSION PIN, measured
+    # at 1e3359d; 1e-4: an eigenvalue about a converged trim); lag2, the
+    # largest share's pick, is above 3/rev
+    assert per_rev == pytest.approx(0.64632, rel=1e-4)
+    assert abs(per_rev / vacuo.frequency_per_rev[0] - 1) < 0.01
     campbell = aeroelastic_modes(blade, blade.rotor_speed, THETA, 9, None,
                                  AeroSettings())
     j = campbell.index("lag1")
@@ -144,8 +147,22 @@ def test_every_analysis_takes_the_same_lag_mode(blade, trimmed):
     tangent = backbone(blade, configs["Lin"], THETA, [0.01]).tangent
     assert tangent["frequency_hz"] == lin["frequency_hz"]
     row, = sweep_and_modes(blade, configs, collectives=(12.0,))
-    for kind in ("free", "locked"):
-        assert 0.3 < row[kind]["frequency_per_rev"] < 1.0
+    # the report's free joint is lag_mode's ModNoFrict; its locked joint,
+    # at the free trim's sweep angle, is ModLocked's lag mode after its
+    # own trim (another model and trim: measured 7e-11 apart, held to
+    # 1e-6)
+    angle = math.radians(row["sweep_angle_deg"])
+    for kind, config, lock in (("free", "ModNoFrict", 0.0),
+                               ("locked", "ModLocked", angle)):
+        mode = lag_mode(blade, configs[config], THETA, lock_angle=lock)
+        assert row[kind]["frequency_per_rev"] == pytest.approx(
+            mode["frequency_hz"] * 2 * math.pi / blade.rotor_speed,
+            rel=1e-6)
+        assert row[kind]["damping_ratio"] == pytest.approx(
+            mode["damping_ratio"], rel=1e-5)
+    # the locked joint is the clamped blade's lag mode to 0.2 %
+    assert row["locked"]["frequency_per_rev"] == pytest.approx(
+        lin["frequency_hz"] * 2 * math.pi / blade.rotor_speed, rel=2e-3)
 
 
 def test_release_identifies_the_picked_lag_mode(blade):

@@ -99,7 +99,9 @@ def test_coupling_shows_in_the_mode_shapes():
     share = {name: res.shares[2, res.labels.index("torsion1")]
              for name, res in (("coupled", coupled), ("aligned", aligned))}
     assert share["aligned"] > 0.99
-    assert 0.5 < share["coupled"] < 0.8
+    # REGRESSION PIN (measured at 1e3359d: 0.64026; 1e-4, an eigenvector
+    # of a 40-element model)
+    assert share["coupled"] == pytest.approx(0.64026, rel=1e-4)
 
 
 def test_time_domain_with_an_offset_shear_centre():
@@ -121,7 +123,10 @@ def test_time_domain_with_an_offset_shear_centre():
     assert abs(d["energy_balance"]["residual_share"]) < 0.01
     assert d["fit"]["frequency_hz"] == pytest.approx(
         d["linearized"]["frequency_hz"], rel=0.01)
-    assert moved.trim["thrust_n"] < 0.9 * plain.trim["thrust_n"]
+    # REGRESSION PIN (measured at 1e3359d: 0.82851 of the 6433 N; 1e-4,
+    # converged trims)
+    assert moved.trim["thrust_n"] / plain.trim["thrust_n"] == \
+        pytest.approx(0.82851, rel=1e-4)
     modes = modal_analysis(offset, offset.rotor_speed, theta, 9)
     assert modes.frequency_per_rev[modes.labels.index("torsion1")] == \
         pytest.approx(3.62, abs=0.02)

@@ -139,7 +139,11 @@ def test_pitch_link_lag_coupling_in_time_and_frequency_domain():
     blade = variant(default_blade())
     d = release_test(blade, load_configurations()["Lin"], math.radians(8.0),
                      150.0).to_dict()
-    assert d["linearized"]["damping_ratio"] < -0.002
+    # REGRESSION PIN of the linearization (measured at 1e3359d:
+    # -0.0024921; 1e-3, an eigenvalue about a converged trim), the time
+    # domain against it the validation
+    assert d["linearized"]["damping_ratio"] == pytest.approx(-0.0024921,
+                                                             rel=1e-3)
     assert d["fit"]["damping_ratio"] == pytest.approx(
         d["linearized"]["damping_ratio"], rel=0.05)
     assert d["fit"]["frequency_hz"] == pytest.approx(

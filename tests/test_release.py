@@ -56,13 +56,21 @@ def test_log_decrement_bias_is_the_documented_one(lin):
     # too large by about +0.002-0.003 in damping ratio, so it is biased up
     # where the lag damping is small: +0.0026 at 8 deg (zeta 0.00085,
     # near zero thrust), +23 % at 14 deg (0.0088), -0.4 % at 20 deg
-    # (0.038). Pinned: +0.0015..+0.004 at 8 deg, +10..+35 % at 14 deg,
-    # within 5 % at 20 deg.
+    # (0.038). The linearized damping is validated against the fit (above);
+    # the decrement's own values are REGRESSION PINS (measured at 1e3359d:
+    # 0.0034265, 0.0108143, 0.0382629 at 8, 14, 20 deg, i.e. +0.00258,
+    # +22.9 % and -0.37 % against the linearization), held to 1e-3
+    # relative: the record is deterministic (the compiled against the numpy
+    # kernels, ROTORLAG_COMPILED=0, move it by 1e-8), and a peak moved by
+    # one step of the 200 a period would move the decrement by far more.
     z = {deg: (r.identified["damping_ratio"], r.linearized["damping_ratio"])
          for deg, r in lin.items()}
-    assert 0.0015 < z[8][0] - z[8][1] < 0.004
-    assert 0.10 < z[14][0] / z[14][1] - 1 < 0.35
-    assert abs(z[20][0] / z[20][1] - 1) < 0.05
+    for deg, log_dec in ((8, 0.0034265), (14, 0.0108143), (20, 0.0382629)):
+        assert z[deg][0] == pytest.approx(log_dec, rel=1e-3), deg
+    # the bias is the documented one
+    assert z[8][0] - z[8][1] == pytest.approx(0.00258, abs=1e-4)
+    assert z[14][0] / z[14][1] - 1 == pytest.approx(0.229, abs=0.01)
+    assert z[20][0] / z[20][1] - 1 == pytest.approx(-0.0037, abs=0.002)
 
 
 def test_lin_energy_of_the_deflected_state_is_clapeyron(lin):
@@ -91,7 +99,12 @@ def test_lin_dissipation_is_the_linear_decay_and_splits_by_source(blade,
     # share of the lag mode's damping (in vacuo over with airloads) and
     # three times that (measured 1.7 and 2.6x: the higher modes carry more
     # strain energy); airloads take the rest.
+    # The structural share itself and the energy dissipated over the
+    # window are REGRESSION PINS besides (measured at 1e3359d: shares
+    # 0.25929 and 0.088898, 0.51284 and 1.43496 J; 1e-3, the integration
+    # is deterministic to 1e-8).
     from rotorlag.analysis.modal import modal_analysis
+    pins = {14: (0.25929, 0.51284), 20: (0.088898, 1.43496)}
     for deg, tolerance in ((14, 0.06), (20, 0.06)):
         r = lin[deg]
         ref = r.linearized
@@ -106,6 +119,8 @@ def test_lin_dissipation_is_the_linear_decay_and_splits_by_source(blade,
             / ref["damping_ratio"]
         share = d["structural_damping"] / total
         assert structural < share < 3 * structural
+        assert share == pytest.approx(pins[deg][0], rel=1e-3)
+        assert total == pytest.approx(pins[deg][1], rel=1e-3)
         assert d["aerodynamic"] > 0 and d["friction"] == 0
         assert r.energy_balance["friction_share_of_dissipation"] == 0
 
@@ -185,11 +200,20 @@ def test_dissipation_until_decay_stays_within_the_stored_energy(blade,
     residual = abs(r.energy_balance["residual_j"])
     assert 0 < dissipated <= r.stored_energy + residual
     assert r.stored_energy <= r.potential_energy
-    assert r.decay["stop"] in ("amplitude", "stuck")
+    # REGRESSION PINS (measured at 1e3359d): the sliders stick for good
+    # after 12.57 periods (held to 2 steps of the 100 a period), the
+    # friction work is 0.8819 of the stored energy relaxed and 1.0739 of
+    # it virgin (the pre-stress freed), 1.1613 J taken while loading
+    # virgin (held to 5e-3: rounding moves friction results by 1e-4)
+    assert r.decay["stop"] == "stuck"
+    assert r.decay["periods"] == pytest.approx(12.573, abs=0.02)
+    assert r.friction_ratio(stored=True) == pytest.approx(0.8819, rel=5e-3)
     v = release_test(blade, configs["Mod"], theta, 150.0,
                      steps_per_period=100, decay_periods=40,
                      trim_state="virgin")
-    assert v.to_dict()["loading_friction_work_j"] > 0
+    assert v.to_dict()["loading_friction_work_j"] == pytest.approx(
+        1.1613, rel=5e-3)
+    assert v.friction_ratio(stored=True) == pytest.approx(1.0739, rel=5e-3)
     assert v.friction_ratio(stored=True) > r.friction_ratio(stored=True)
 
 
@@ -207,10 +231,16 @@ def test_record_continued_until_decay(blade, configs):
     assert long.identified["fit"] == short.identified["fit"]
     assert long.friction_work_ratio == short.friction_work_ratio
     assert long.friction_work_ratio_decay >= long.friction_work_ratio > 0
+    # REGRESSION PINS (measured at 1e3359d): the amplitude falls below 0.1
+    # of the first after 9.166 periods (held to 2 steps of the 100 a
+    # period); friction takes 0.3414 of the initial energy over the window,
+    # 0.7517 until decay (5e-3: rounding moves friction results by 1e-4)
     decay = long.decay
-    assert decay["stop"] in ("amplitude", "stuck", "cap")
-    if decay["stop"] == "amplitude":
-        assert decay["amplitude_left"] < 0.1
+    assert decay["stop"] == "amplitude"
+    assert decay["periods"] == pytest.approx(9.166, abs=0.02)
+    assert decay["amplitude_left"] < decay["decay_amplitude"] == 0.1
+    assert long.friction_work_ratio == pytest.approx(0.3414, rel=5e-3)
+    assert long.friction_work_ratio_decay == pytest.approx(0.7517, rel=5e-3)
     assert long.time[-1] > short.time[-1]
     # the work of each slider adds up to the friction work of the window
     d = long.to_dict()
@@ -222,8 +252,8 @@ def test_record_continued_until_decay(blade, configs):
     # a cap of 3 periods ends the record there
     capped = release_test(*args, periods=2.0, steps_per_period=100,
                           decay_periods=3.0)
-    if capped.decay["stop"] == "cap":
-        assert capped.decay["periods"] == pytest.approx(3.0, abs=0.05)
+    assert capped.decay["stop"] == "cap"
+    assert capped.decay["periods"] == pytest.approx(3.0, abs=0.01)
     with pytest.raises(ValueError, match="decay_periods"):
         release_test(*args, periods=3.0, decay_periods=2.0)
 
@@ -347,17 +377,49 @@ def test_opposite_force_with_the_backlash_spring(blade, configs):
         lead["fit"]["damping_ratio"], rel=0.05)
 
 
+#: Each configuration's release at 12 deg, 150 N, 1.5 periods of 60 steps:
+#: fit frequency [Hz], fit damping ratio, friction work ratio, sticking
+#: share. REGRESSION PINS, measured at 1e3359d (python -m pytest
+#: tests/test_release.py -k every_configuration with these printed); the
+#: compiled against the numpy kernels (ROTORLAG_COMPILED=0, a round-off
+#: perturbation) move them by less than 1e-6, so held to 1e-4 in frequency
+#: and 1e-3 in damping and friction work. The sticking share is a count of
+#: samples: 31 of the 133 joint samples, held to one sample.
+EVERY = {"Lin": (4.70239, 0.0040915, 0.0, None),
+         "Lin2": (3.73903, 0.0044647, 0.0, None),
+         "Mod": (3.62279, 0.072145, 0.49495, 31 / 133),
+         "ModNoFrict": (3.11305, 0.0046761, 0.0, None),
+         "ModLinStiff": (3.62213, 0.074003, 0.49655, 31 / 133)}
+
+
 @pytest.mark.parametrize("name", NAMES)
 def test_every_configuration_runs_and_saves(blade, configs, name, tmp_path):
-    # smoke test: each configuration releases, identifies and writes its
-    # files; signals.csv has one column per signal with the recorded values
+    # each configuration releases, identifies and writes its files;
+    # signals.csv has one column per signal with the recorded values
     config = resolved(blade, configs[name])
     r = release_test(blade, config, math.radians(12), 150.0, periods=1.5,
                      steps_per_period=60)
     d = r.to_dict()
     assert np.all(np.isfinite(r.tip))
-    assert (d["friction_work_ratio"] > 0) == bool(config.has_friction)
-    assert (d["sticking_share"] is None) != bool(config.has_friction)
+    frequency, damping, friction, sticking = EVERY[name]
+    assert d["fit"]["frequency_hz"] == pytest.approx(frequency, rel=1e-4)
+    assert d["fit"]["damping_ratio"] == pytest.approx(damping, rel=1e-3)
+    assert d["friction_work_ratio"] == pytest.approx(friction, rel=1e-3)
+    if sticking is None:
+        assert d["sticking_share"] is None
+    else:
+        assert d["sticking_share"] == pytest.approx(sticking, abs=1 / 133)
+    # independent numbers: a linear configuration's release is its lag
+    # mode (the time domain against the eigenvalue: measured 0.11 % and
+    # 2 % over 1.5 periods, held to 0.5 % and 10 % as the 3-period
+    # validation above is to 1 % and 10 %); every balance closes (measured
+    # 0.47-0.76 % of the initial energy at 60 steps a period)
+    if not config.has_joint:
+        assert d["fit"]["frequency_hz"] == pytest.approx(
+            d["linearized"]["frequency_hz"], rel=5e-3)
+        assert d["fit"]["damping_ratio"] == pytest.approx(
+            d["linearized"]["damping_ratio"], rel=0.1)
+    assert abs(d["energy_balance"]["residual_share"]) < 0.01
     r.save(tmp_path)
     with open(tmp_path / "signals.csv") as f:
         rows = list(csv.reader(f))

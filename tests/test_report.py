@@ -619,3 +619,588 @@ def test_fig16_and_trajectory_figures_written(tmp_path):
                       tmp_path / "fig17_18.png")
     for name in ("fig16.png", "fig17_18.png"):
         assert (tmp_path / name).stat().st_size > 1000
+
+
+# -- every limit of every finding, just inside and just outside (issue 22:
+# moving a limit, e.g. finding 9's 2 % to 5 %, finding 4's "hardly sticks"
+# 0.1 to 0.6 or finding 11's partly 3 % to 30 %, passed the suite) --------
+#
+# Each case starts from the paper-like data (every finding reproduced),
+# moves the one quantity a limit reads to just inside or just outside it
+# (a margin of 1e-4 to 2e-3 relative: far above round-off, far below any
+# moved limit) and asserts the verdict that side of the limit gives.
+
+FREQ = ("fit_frequency_hz", "frequency_hz", "frequency_per_rev")
+DAMP = ("fit_damping_ratio", "damping_ratio")
+
+
+def _like(rows, config, reference, force, keys, factor,
+          where=lambda c: True):
+    """Set ``keys`` of ``config`` to ``reference``'s at the same force and
+    collective times ``factor`` (at ``force``, None: every force; at the
+    collectives ``where`` accepts)."""
+    at = {(r["config"], r["force_n"], r["collective_deg"]): r for r in rows}
+    for r in rows:
+        if r["config"] == config and (force is None or r["force_n"] == force) \
+                and where(r["collective_deg"]):
+            ref = at[(reference, r["force_n"], r["collective_deg"])]
+            for key in keys:
+                r[key] = ref[key] * factor
+
+
+def _first(rows, config, key, value, count):
+    """Set ``key`` of the first ``count`` rows of ``config``."""
+    mine = [r for r in rows if r["config"] == config]
+    for r in mine[:count]:
+        r[key] = value
+
+
+def _table1(i, offset):
+    def change(rows, ex):
+        for j in i:
+            ex.table1[j]["sweep_angle_deg"] = PAPER_TABLE_1[
+                ex.table1[j]["collective_deg"]] + offset
+    return change
+
+
+def _traj(name, **values):
+    return lambda rows, ex: ex.trajectories[name].update(values)
+
+
+def _grows(x):
+    """Mod's joint growth from 150 to 1000 N ``x`` times the tip's."""
+    return lambda rows, ex: _set(rows, "Mod", 1000.0, "joint_range_deg",
+                                 0.5 * (0.2 / 0.03) * x)
+
+
+def _mod_share_at(values, force=150.0):
+    """Mod's friction ratio until decay: ``values`` {collective: value}."""
+    def change(rows, ex):
+        for r in rows:
+            if r["config"] == "Mod" and r["force_n"] == force and \
+                    r["collective_deg"] in values:
+                r["friction_work_ratio_decay"] = values[r["collective_deg"]]
+    return change
+
+
+def _plateau(first, last, at20):
+    """Mod 150 N: the ratio linear from ``first`` at 8 deg to ``last`` at
+    14 deg, ``at20`` at 20 deg (15-19 deg between)."""
+    values = {c: first + (last - first) * (c - 8) / 6 for c in range(8, 15)}
+    values.update({c: last + (at20 - last) * (c - 14) / 6
+                   for c in range(15, 21)})
+    return _mod_share_at({float(c): v for c, v in values.items()})
+
+
+def _range(top, bottom):
+    """Mod's ratios all 0.5 but ``top`` at 150 N / 8 deg and ``bottom`` at
+    1000 N / 20 deg."""
+    def change(rows, ex):
+        _set(rows, "Mod", None, "friction_work_ratio_decay", 0.5)
+        _mod_share_at({8.0: top})(rows, ex)
+        _mod_share_at({20.0: bottom}, 1000.0)(rows, ex)
+    return change
+
+
+def _bumps(x, y):
+    """Mod 150 N: damping 0.03 and ratio 0.8 everywhere, 1 + x and 1 + y
+    times that at 13 deg."""
+    def change(rows, ex):
+        for key in DAMP:
+            _set(rows, "Mod", 150.0, key,
+                 lambda r: 0.03 * (1 + x if r["collective_deg"] == 13 else 1))
+        _set(rows, "Mod", 150.0, "friction_work_ratio_decay",
+             lambda r: 0.8 * (1 + y if r["collective_deg"] == 13 else 1))
+    return change
+
+
+def _sweep_advantage(adv):
+    """ModNoFrict's damping 0.01 over the sweep, Mod's and ModLinStiff's
+    0.01 + ``adv``."""
+    def change(rows, ex):
+        for key in DAMP:
+            _sweep_set(rows, "ModNoFrict", key, (0.01,) * 5)
+            for name in ("Mod", "ModLinStiff"):
+                _sweep_set(rows, name, key, tuple(0.01 + a for a in adv))
+    return change
+
+
+def _sweep_frequency(values):
+    def change(rows, ex):
+        for name in ("Mod", "ModLinStiff"):
+            for key in FREQ:
+                _sweep_set(rows, name, key, tuple(
+                    7.07 * v if key.endswith("hz") else v for v in values))
+    return change
+
+
+def _above_lowest(factor, force=None, where=lambda c: True):
+    """ModNoFrict's damping ``factor`` times the lowest of the others' at
+    each collective (at ``force``, None: both; at the collectives ``where``
+    accepts)."""
+    def change(rows, ex):
+        lowest = {}
+        for r in rows:
+            if r["config"] != "ModNoFrict":
+                at = (r["force_n"], r["collective_deg"])
+                lowest[at] = min(lowest.get(at, 1.0), r["damping_ratio"])
+        for key in DAMP:
+            _set(rows, "ModNoFrict", force, key, lambda r: factor * lowest[
+                (r["force_n"], r["collective_deg"])], where)
+    return change
+
+
+def outside(c):
+    return not inside(c)
+
+
+def _over_force(rows, config, keys, source, force, factor,
+                where=lambda c: True):
+    """Set ``keys`` of ``config`` at ``force`` to its values at the force
+    ``source`` times ``factor`` (at the collectives ``where`` accepts)."""
+    at = {(r["config"], r["force_n"], r["collective_deg"]): r for r in rows}
+    for r in rows:
+        if r["config"] == config and r["force_n"] == force and \
+                where(r["collective_deg"]):
+            for key in keys:
+                r[key] = at[(config, source, r["collective_deg"])][key] * \
+                    factor
+
+
+def _coupling(indices, factor):
+    """Table 1's free joint's |tip flap per lag| ``factor`` times the
+    locked one's at the rows ``indices``."""
+    def change(rows, ex):
+        for i in indices:
+            ex.table1[i]["free"]["tip_flap_per_lag"] = factor * \
+                ex.table1[i]["locked"]["tip_flap_per_lag"]
+    return change
+
+
+def _lin2_fall(factor):
+    """Lin2's fall from 8 to 20 deg ``factor`` times Lin's (0.048 / 0.66;
+    Lin2 falls 0.018 / 0.59 here)."""
+    target = 0.59 * (1 - factor * 0.048 / 0.66)
+    return lambda rows, ex: _both(rows, "Lin2", 150.0, "f",
+                                  target / (0.59 - 0.018),
+                                  lambda c: c == 20)
+
+
+def _below_neighbours_only(x):
+    """Mod/Lin2 - 1 at 150 N: -0.0051 inside the window, -0.006 at its
+    neighbours (10, 11, 16, 17 deg: the window is not below them), ``x``
+    at 8, 9, 18-20 deg."""
+    def change(rows, ex):
+        rel = {10.0: -0.006, 11.0: -0.006, 16.0: -0.006, 17.0: -0.006}
+        _like(rows, "Mod", "Lin2", 150.0, FREQ, 1.0)
+        for r in rows:
+            if r["config"] == "Mod" and r["force_n"] == 150.0:
+                c = r["collective_deg"]
+                factor = 1 + (-0.0051 if inside(c) else rel.get(c, x))
+                for key in FREQ:
+                    r[key] *= factor
+    return change
+
+
+R, P, N = REPRODUCED, PARTLY, NOT
+BOUNDARIES = [
+    # 1 Table 1: 0.05 deg at each of three (partly: two)
+    ("table_1", "8 deg 0.049 off", _table1([0], 0.049), R),
+    ("table_1", "8 deg 0.051 off", _table1([0], 0.051), P),
+    ("table_1", "two 0.051 off", _table1([0, 2], -0.051), N),
+    # 3 Fig. 17: stuck for good from 2.5-6 periods, steeper once stuck
+    ("fig17_sticking", "onset 2.51", _traj("fig17", stuck_after_periods=2.51),
+     R),
+    ("fig17_sticking", "onset 2.49", _traj("fig17", stuck_after_periods=2.49),
+     P),
+    ("fig17_sticking", "onset 5.99", _traj("fig17", stuck_after_periods=5.99),
+     R),
+    ("fig17_sticking", "onset 6.01", _traj("fig17", stuck_after_periods=6.01),
+     P),
+    ("fig17_sticking", "stuck slope -0.0301",
+     _traj("fig17", slope_stuck=-0.0301), R),
+    ("fig17_sticking", "stuck slope -0.0299",
+     _traj("fig17", slope_stuck=-0.0299), P),
+    ("fig17_sticking", "both", _traj("fig17", stuck_after_periods=6.01,
+                                     slope_stuck=-0.0299), N),
+    # 4 Fig. 18: 150 N stuck 2-30 % of the window, no phase over 0.25
+    # period; 1000 N below 10 %; slopes within 30 % (partly: two of three)
+    ("fig18_sticking_phases", "share 0.021",
+     _traj("fig18_small", sticking_share=0.021), R),
+    ("fig18_sticking_phases", "share 0.019",
+     _traj("fig18_small", sticking_share=0.019), P),
+    ("fig18_sticking_phases", "share 0.299",
+     _traj("fig18_small", sticking_share=0.299), R),
+    ("fig18_sticking_phases", "share 0.301",
+     _traj("fig18_small", sticking_share=0.301), P),
+    ("fig18_sticking_phases", "longest 0.249",
+     _traj("fig18_small", longest_stuck_periods=0.249), R),
+    ("fig18_sticking_phases", "longest 0.251",
+     _traj("fig18_small", longest_stuck_periods=0.251), P),
+    ("fig18_sticking_phases", "1000 N share 0.099",
+     _traj("fig18_large", sticking_share=0.099), R),
+    ("fig18_sticking_phases", "1000 N share 0.101",
+     _traj("fig18_large", sticking_share=0.101), P),
+    ("fig18_sticking_phases", "slopes 29.8 % apart",
+     _traj("fig18_small", slope_window=-0.045 * 1.298), R),
+    ("fig18_sticking_phases", "slopes 30.2 % apart",
+     _traj("fig18_small", slope_window=-0.045 * 1.302), P),
+    ("fig18_sticking_phases", "two broken", lambda rows, ex: (
+        _traj("fig18_small", longest_stuck_periods=0.251)(rows, ex),
+        _traj("fig18_large", sticking_share=0.101)(rows, ex)), N),
+    # 5 Fig. 18 b: beyond the soft region on both sides, in it < 35 %
+    ("fig18_soft_crossing", "in it 0.349",
+     _traj("fig18_large", soft_share=0.349), R),
+    ("fig18_soft_crossing", "in it 0.351",
+     _traj("fig18_large", soft_share=0.351), P),
+    ("fig18_soft_crossing", "beyond one side",
+     _traj("fig18_large", beyond_soft_low=False), P),
+    ("fig18_soft_crossing", "beyond neither",
+     _traj("fig18_large", beyond_soft_low=False, beyond_soft_high=False), N),
+    # 6 sticking < 0.5 of the window at >= 75 % of Mod's 35 points
+    # (partly: 50 %)
+    ("sticking_local", "all 0.499", lambda rows, ex: _set(
+        rows, "Mod", None, "sticking_share", 0.499), R),
+    ("sticking_local", "all 0.5", lambda rows, ex: _set(
+        rows, "Mod", None, "sticking_share", 0.5), N),
+    ("sticking_local", "27 of 35", lambda rows, ex: _first(
+        rows, "Mod", "sticking_share", 0.5, 8), R),
+    ("sticking_local", "26 of 35", lambda rows, ex: _first(
+        rows, "Mod", "sticking_share", 0.5, 9), P),
+    ("sticking_local", "18 of 35", lambda rows, ex: _first(
+        rows, "Mod", "sticking_share", 0.5, 17), P),
+    ("sticking_local", "17 of 35", lambda rows, ex: _first(
+        rows, "Mod", "sticking_share", 0.5, 18), N),
+    # 7 Lin falling: steps up below 1e-4 /rev
+    ("lin_highest", "step up 0.9e-4", lambda rows, ex: _set(
+        rows, "Lin", 150.0, "frequency_per_rev", lambda r: r[
+            "frequency_per_rev"] + (0.004 + 0.9e-4 if r["collective_deg"]
+                                    >= 14 else 0)), R),
+    ("lin_highest", "step up 1.1e-4", lambda rows, ex: _set(
+        rows, "Lin", 150.0, "frequency_per_rev", lambda r: r[
+            "frequency_per_rev"] + (0.004 + 1.1e-4 if r["collective_deg"]
+                                    >= 14 else 0)), P),
+    # 2 free below locked at every collective (partly: at some)
+    ("joint_reduces_coupling", "free 0.9995 of locked", _coupling(
+        [0, 1, 2], 0.9995), R),
+    ("joint_reduces_coupling", "free 1.0005 of locked at 8 deg", _coupling(
+        [0], 1.0005), P),
+    ("joint_reduces_coupling", "free 1.0005 of locked", _coupling(
+        [0, 1, 2], 1.0005), N),
+    # 8 Lin2 below Lin, falling less (partly: one)
+    ("lin2_below_lin", "0.999 of Lin's fall", _lin2_fall(0.999), R),
+    ("lin2_below_lin", "1.001 of Lin's fall", _lin2_fall(1.001), P),
+    ("lin2_below_lin", "1.0005 x Lin at 14 deg", lambda rows, ex: _like(
+        rows, "Lin2", "Lin", 150.0, FREQ, 1.0005, lambda c: c == 14), P),
+    ("lin2_below_lin", "both", lambda rows, ex: (
+        _lin2_fall(1.001)(rows, ex), _like(rows, "Lin2", "Lin", 150.0, FREQ,
+                                           1.0005, lambda c: c == 14)), N),
+    # 9 Mod near Lin2 outside the window: 2 % (partly: 5 %)
+    ("mod_near_lin2", "1.98 %", lambda rows, ex: _both(
+        rows, "Mod", 150.0, "f", 1.0198, outside), R),
+    ("mod_near_lin2", "2.02 %", lambda rows, ex: _both(
+        rows, "Mod", 150.0, "f", 1.0202, outside), P),
+    ("mod_near_lin2", "-4.98 %", lambda rows, ex: _both(
+        rows, "Mod", 150.0, "f", 1 - 0.0498, outside), P),
+    ("mod_near_lin2", "-5.02 %", lambda rows, ex: _both(
+        rows, "Mod", 150.0, "f", 1 - 0.0502, outside), N),
+    # 10 the dip: 0.5 % below both sides (partly: below by less)
+    ("mod_dip", "0.51 % below", lambda rows, ex: _both(
+        rows, "Mod", 150.0, "f", (1 - 0.0051) / 0.97, inside), R),
+    ("mod_dip", "0.49 % below", lambda rows, ex: _both(
+        rows, "Mod", 150.0, "f", (1 - 0.0049) / 0.97, inside), P),
+    ("mod_dip", "0.01 % above", lambda rows, ex: _both(
+        rows, "Mod", 150.0, "f", (1 + 0.0001) / 0.97, inside), N),
+    # (partly, too: 0.5 % below the mean of all outside, where the window
+    # is above its neighbours; 5 of the 9 outside at x, mean inside -0.0051)
+    ("mod_dip", "0.51 % below all outside", _below_neighbours_only(
+        (9 * 0.0 + 4 * 0.006) / 5), P),
+    ("mod_dip", "0.49 % below all outside", _below_neighbours_only(
+        (9 * -0.0002 + 4 * 0.006) / 5), N),
+    # 11 ModLinStiff = Mod in the window: 1 % (partly: 3 %)
+    ("linstiff_equals_mod", "0.99 %", lambda rows, ex: _both(
+        rows, "ModLinStiff", 150.0, "f", 1.0099, inside), R),
+    ("linstiff_equals_mod", "1.01 %", lambda rows, ex: _both(
+        rows, "ModLinStiff", 150.0, "f", 1.0101, inside), P),
+    ("linstiff_equals_mod", "2.99 %", lambda rows, ex: _both(
+        rows, "ModLinStiff", 150.0, "f", 1.0299, inside), P),
+    ("linstiff_equals_mod", "3.01 %", lambda rows, ex: _both(
+        rows, "ModLinStiff", 150.0, "f", 1.0301, inside), N),
+    # 12 ModNoFrict below Mod at every collective (partly: at most)
+    ("nofrict_below_small", "0.9995 x", lambda rows, ex: _like(
+        rows, "ModNoFrict", "Mod", 150.0, FREQ, 0.9995), R),
+    ("nofrict_below_small", "12 of 13", lambda rows, ex: _like(
+        rows, "ModNoFrict", "Mod", 150.0, FREQ, 1.001, lambda c: c < 9), P),
+    ("nofrict_below_small", "7 of 13", lambda rows, ex: _like(
+        rows, "ModNoFrict", "Mod", 150.0, FREQ, 1.001, lambda c: c < 14), P),
+    ("nofrict_below_small", "6 of 13", lambda rows, ex: _like(
+        rows, "ModNoFrict", "Mod", 150.0, FREQ, 1.001, lambda c: c < 15), N),
+    # 13 ModNoFrict = Mod at 1000 N: 2 % (partly: 5 %)
+    ("nofrict_equal_large", "1.99 %", lambda rows, ex: _like(
+        rows, "ModNoFrict", "Mod", 1000.0, FREQ, 1.0199), R),
+    ("nofrict_equal_large", "2.01 %", lambda rows, ex: _like(
+        rows, "ModNoFrict", "Mod", 1000.0, FREQ, 1.0201), P),
+    ("nofrict_equal_large", "4.99 %", lambda rows, ex: _like(
+        rows, "ModNoFrict", "Mod", 1000.0, FREQ, 1.0499), P),
+    ("nofrict_equal_large", "5.01 %", lambda rows, ex: _like(
+        rows, "ModNoFrict", "Mod", 1000.0, FREQ, 1.0501), N),
+    # 14 linear models: frequency 0.5 %, damping 10 % (partly: frequency)
+    ("linear_amplitude_independent", "f 0.49 %", lambda rows, ex: _both(
+        rows, "Lin2", 1000.0, "f", 1.0049), R),
+    ("linear_amplitude_independent", "f 0.51 %", lambda rows, ex: _both(
+        rows, "Lin2", 1000.0, "f", 1.0051), N),
+    ("linear_amplitude_independent", "zeta 9.9 %", lambda rows, ex: _both(
+        rows, "Lin", 1000.0, "z", 1.099), R),
+    ("linear_amplitude_independent", "zeta 10.1 %", lambda rows, ex: _both(
+        rows, "Lin", 1000.0, "z", 1.101), P),
+    # 15 Mod and ModLinStiff lower at 1000 N at every collective (partly:
+    # at most)
+    ("friction_lower_at_large", "0.9995 x", lambda rows, ex: _over_force(
+        rows, "Mod", FREQ, 150.0, 1000.0, 0.9995), R),
+    ("friction_lower_at_large", "1.0005 x at 8 deg", lambda rows, ex:
+     _over_force(rows, "Mod", FREQ, 150.0, 1000.0, 1.0005, lambda c: c == 8),
+     P),
+    ("friction_lower_at_large", "1.0005 x at 6 of 13", lambda rows, ex:
+     _over_force(rows, "Mod", FREQ, 150.0, 1000.0, 1.0005, lambda c: c < 14),
+     P),
+    ("friction_lower_at_large", "1.0005 x at 7 of 13", lambda rows, ex:
+     _over_force(rows, "Mod", FREQ, 150.0, 1000.0, 1.0005, lambda c: c < 15),
+     N),
+    # 16 no dip at 1000 N: not 0.5 % below (partly: 1 %); Mod/Lin2 is
+    # 0.95 there, a factor 1 - d / 0.95 inside puts it d below
+    ("no_dip_large", "0.49 % below", lambda rows, ex: _both(
+        rows, "Mod", 1000.0, "f", 1 - 0.0049 / 0.95, inside), R),
+    ("no_dip_large", "0.51 % below", lambda rows, ex: _both(
+        rows, "Mod", 1000.0, "f", 1 - 0.0051 / 0.95, inside), P),
+    ("no_dip_large", "0.99 % below", lambda rows, ex: _both(
+        rows, "Mod", 1000.0, "f", 1 - 0.0099 / 0.95, inside), P),
+    ("no_dip_large", "1.01 % below", lambda rows, ex: _both(
+        rows, "Mod", 1000.0, "f", 1 - 0.0101 / 0.95, inside), N),
+    # 17 zeta Mod / Lin at 8 deg (4.0 here): 3-5 (partly: 2-8)
+    *[("mod_four_lin", f"ratio {r:g}", (lambda r: lambda rows, ex: _both(
+        rows, "Mod", 150.0, "z", r / 4, lambda c: c == 8))(r), v)
+      for r, v in ((3.01, R), (2.99, P), (4.99, R), (5.01, P), (2.01, P),
+                   (1.99, N), (7.99, P), (8.01, N))],
+    # 18 ModLinStiff highest below 16 deg, ties within 1 % (Mod the next)
+    ("linstiff_highest", "0.99 % below Mod", lambda rows, ex: _like(
+        rows, "ModLinStiff", "Mod", 150.0, DAMP, 0.9901), R),
+    ("linstiff_highest", "1.01 % below Mod at 3 of 8", lambda rows, ex:
+     _like(rows, "ModLinStiff", "Mod", 150.0, DAMP, 0.9899,
+           lambda c: c < 11), P),
+    ("linstiff_highest", "1.01 % below Mod", lambda rows, ex: _like(
+        rows, "ModLinStiff", "Mod", 150.0, DAMP, 0.9899), N),
+    # 19 ModLinStiff and Mod damp alike in the window: 10 % (partly: 25 %)
+    *[("linstiff_damps_like_mod_window", f"{100 * x:g} %",
+       (lambda x: lambda rows, ex: _like(rows, "ModLinStiff", "Mod", 150.0,
+                                         DAMP, 1 + x, inside))(x), v)
+      for x, v in ((0.0999, R), (0.1001, P), (0.2499, P), (0.2501, N))],
+    # 20 Mod and ModLinStiff above Lin2 and ModNoFrict (partly: at most;
+    # Mod the lower, Lin2 the higher of the pairs)
+    ("friction_advantage_kept", "1.0005 x Lin2", lambda rows, ex: _like(
+        rows, "Mod", "Lin2", 150.0, DAMP, 1.0005), R),
+    ("friction_advantage_kept", "0.9995 x Lin2 at 6 of 13", lambda rows, ex:
+     _like(rows, "Mod", "Lin2", 150.0, DAMP, 0.9995, lambda c: c < 14), P),
+    ("friction_advantage_kept", "0.9995 x Lin2 at 7 of 13", lambda rows, ex:
+     _like(rows, "Mod", "Lin2", 150.0, DAMP, 0.9995, lambda c: c < 15), N),
+    # 21 at 8 deg, 1 < zeta / zeta Lin at 1000 N (2.4) < its 150 N value (4)
+    ("advantage_weaker_large", "1000 N ratio 3.99", lambda rows, ex: _both(
+        rows, "Mod", 1000.0, "z", 3.99 / 2.4, lambda c: c == 8), R),
+    ("advantage_weaker_large", "1000 N ratio 4.01", lambda rows, ex: _both(
+        rows, "Mod", 1000.0, "z", 4.01 / 2.4, lambda c: c == 8), P),
+    ("advantage_weaker_large", "1000 N ratio 1.01", lambda rows, ex: _both(
+        rows, "Mod", 1000.0, "z", 1.01 / 2.4, lambda c: c == 8), R),
+    ("advantage_weaker_large", "1000 N ratio 0.99", lambda rows, ex: _both(
+        rows, "Mod", 1000.0, "z", 0.99 / 2.4, lambda c: c == 8), P),
+    # 22 ModLinStiff / Mod at 1000 N within 15 % (partly: at most)
+    ("friction_models_alike_large", "14.99 %", lambda rows, ex: _like(
+        rows, "ModLinStiff", "Mod", 1000.0, DAMP, 1.1499), R),
+    ("friction_models_alike_large", "15.01 % at 6 of 13", lambda rows, ex:
+     _like(rows, "ModLinStiff", "Mod", 1000.0, DAMP, 1.1501,
+           lambda c: c < 14), P),
+    ("friction_models_alike_large", "15.01 %", lambda rows, ex: _like(
+        rows, "ModLinStiff", "Mod", 1000.0, DAMP, 1.1501), N),
+    # 23 zeta Lin2 / Lin within 25 % at 8 deg (0.9 here), below 0.8 at 20
+    # deg (0.7)
+    *[("lin_lin2_damping", f"{deg} deg ratio {r:g}",
+       (lambda r, deg, base: lambda rows, ex: _both(
+           rows, "Lin2", 150.0, "z", r / base, lambda c: c == deg))(
+           r, deg, base), v)
+      for deg, base, r, v in ((8, 0.9, 0.7501, R), (8, 0.9, 0.7499, P),
+                              (8, 0.9, 1.2499, R), (8, 0.9, 1.2501, P),
+                              (20, 0.7, 0.7999, R), (20, 0.7, 0.8001, P))],
+    ("lin_lin2_damping", "both", lambda rows, ex: (
+        _both(rows, "Lin2", 150.0, "z", 0.7499 / 0.9, lambda c: c == 8),
+        _both(rows, "Lin2", 150.0, "z", 0.8001 / 0.7, lambda c: c == 20)),
+     N),
+    # 24 Lin above both friction models above 16 deg, below them at 8
+    # (partly: above at some; ModLinStiff the higher)
+    ("lin_above_friction_high", "1.0005 x at 17 deg", lambda rows, ex:
+     _like(rows, "Lin", "ModLinStiff", 150.0, DAMP, 1.0005,
+           lambda c: c == 17), R),
+    ("lin_above_friction_high", "0.9995 x at 17 deg", lambda rows, ex:
+     _like(rows, "Lin", "ModLinStiff", 150.0, DAMP, 0.9995,
+           lambda c: c == 17), P),
+    ("lin_above_friction_high", "1.0005 x at 8 deg", lambda rows, ex:
+     _like(rows, "Lin", "ModLinStiff", 150.0, DAMP, 1.0005,
+           lambda c: c == 8), P),
+    ("lin_above_friction_high", "0.9995 x above 16 deg", lambda rows, ex:
+     _like(rows, "Lin", "ModLinStiff", 150.0, DAMP, 0.9995,
+           lambda c: c > 16), N),
+    # 25 ModNoFrict lowest, ties within 0.1 %
+    ("nofrict_lowest", "0.09 % above the lowest", _above_lowest(1.0009), R),
+    ("nofrict_lowest", "0.11 % above the lowest at 150 N",
+     _above_lowest(1.0011, 150.0), P),
+    ("nofrict_lowest", "0.11 % above the lowest", _above_lowest(1.0011),
+     N),
+    # (more than half the collectives at each force)
+    ("nofrict_lowest", "lowest at 7 of 13", _above_lowest(
+        1.0011, where=lambda c: c < 14), R),
+    ("nofrict_lowest", "lowest at 6 of 13", _above_lowest(
+        1.0011, where=lambda c: c < 15), N),
+    # 26 both friction models above ModNoFrict at 1000 N (partly: at most;
+    # Mod the lower)
+    ("friction_damps_large", "1.0005 x", lambda rows, ex: _like(
+        rows, "Mod", "ModNoFrict", 1000.0, DAMP, 1.0005), R),
+    ("friction_damps_large", "0.9995 x at 6 of 13", lambda rows, ex: _like(
+        rows, "Mod", "ModNoFrict", 1000.0, DAMP, 0.9995, lambda c: c < 14), P),
+    ("friction_damps_large", "0.9995 x at 7 of 13", lambda rows, ex: _like(
+        rows, "Mod", "ModNoFrict", 1000.0, DAMP, 0.9995, lambda c: c < 15), N),
+    # 27 the ratio at 8-14 deg in 0.75-0.95 (partly: the mean in 0.6-0.95)
+    *[("share_level", label, _mod_share_at(values), v)
+      for label, values, v in (
+          ("all 0.7501", {float(c): 0.7501 for c in range(8, 15)}, R),
+          ("one 0.7499", {10.0: 0.7499}, P),
+          ("all 0.9499", {float(c): 0.9499 for c in range(8, 15)}, R),
+          ("one 0.9501", {10.0: 0.9501}, P),
+          ("all 0.6001", {float(c): 0.6001 for c in range(8, 15)}, P),
+          ("all 0.5999", {float(c): 0.5999 for c in range(8, 15)}, N),
+          ("all 0.9501", {float(c): 0.9501 for c in range(8, 15)}, N))],
+    # 28 plateau 0.10 wide, the last below 0.6 of its mean, the fall after
+    # 14 deg twice that on it (partly: the drop, or flat and steeper)
+    ("share_falls_with_collective", "0.0999 wide",
+     _mod_share_at({8.0: 0.87 - 0.0999}), R),
+    ("share_falls_with_collective", "0.1001 wide",
+     _mod_share_at({8.0: 0.87 - 0.1001}), P),
+    ("share_falls_with_collective", "0.999 of 0.6 level",
+     _mod_share_at({20.0: 0.999 * 0.6 * (4 * 0.85 + 3 * 0.87) / 7}), R),
+    ("share_falls_with_collective", "1.001 of 0.6 level",
+     _mod_share_at({20.0: 1.001 * 0.6 * (4 * 0.85 + 3 * 0.87) / 7}), P),
+    ("share_falls_with_collective", "no drop, 2.01 x the fall",
+     _plateau(0.90, 0.84, 0.84 - 6 * 0.0201), P),
+    ("share_falls_with_collective", "no drop, 1.99 x the fall",
+     _plateau(0.90, 0.84, 0.84 - 6 * 0.0199), N),
+    ("share_falls_with_collective", "rising plateau, a slight fall after",
+     _plateau(0.84, 0.86, 0.86 - 6 * 0.0005), P),
+    ("share_falls_with_collective", "rising plateau, level after",
+     _plateau(0.84, 0.86, 0.86), N),
+    # 29 lower at 1000 N at every collective (partly: at most)
+    ("share_lower_large", "0.9995 x", lambda rows, ex: _over_force(
+        rows, "Mod", ["friction_work_ratio_decay"], 150.0, 1000.0, 0.9995),
+     R),
+    ("share_lower_large", "1.0005 x at 6 of 13", lambda rows, ex:
+     _over_force(rows, "Mod", ["friction_work_ratio_decay"], 150.0, 1000.0,
+                 1.0005, lambda c: c < 14), P),
+    ("share_lower_large", "1.0005 x at 7 of 13", lambda rows, ex:
+     _over_force(rows, "Mod", ["friction_work_ratio_decay"], 150.0, 1000.0,
+                 1.0005, lambda c: c < 15), N),
+    # 30 local maxima of damping and ratio 1 % above both neighbours
+    ("bump_in_window", "1.01 % and 1.01 %", _bumps(0.0101, 0.0101), R),
+    ("bump_in_window", "0.99 % and 1.01 %", _bumps(0.0099, 0.0101), P),
+    ("bump_in_window", "1.01 % and 0.99 %", _bumps(0.0101, 0.0099), P),
+    ("bump_in_window", "0.99 % and 0.99 %", _bumps(0.0099, 0.0099), N),
+    # 31 the largest ratio in 0.85-0.95, the smallest in 0.25-0.35
+    *[("share_range", f"{top:g} to {bottom:g}", _range(top, bottom), v)
+      for top, bottom, v in ((0.9499, 0.2501, R), (0.8501, 0.3499, R),
+                             (0.9501, 0.3, P), (0.8499, 0.3, P),
+                             (0.9, 0.2499, P), (0.9, 0.3501, P),
+                             (0.9501, 0.2499, N))],
+    # 32 the joint grows by less than 0.5 of the tip's factor (partly: 0.8)
+    ("joint_growth_below_tip", "0.499", _grows(0.499), R),
+    ("joint_growth_below_tip", "0.501", _grows(0.501), P),
+    ("joint_growth_below_tip", "0.799", _grows(0.799), P),
+    ("joint_growth_below_tip", "0.801", _grows(0.801), N),
+    # 33 in the soft region over half the window at 12-15 deg
+    ("soft_regime_in_window", "all 0.5001", lambda rows, ex: _set(
+        rows, "Mod", 150.0, "soft_share", 0.5001, inside), R),
+    ("soft_regime_in_window", "one 0.5", lambda rows, ex: _set(
+        rows, "Mod", 150.0, "soft_share", 0.5, lambda c: c == 13), P),
+    ("soft_regime_in_window", "all 0.5", lambda rows, ex: _set(
+        rows, "Mod", 150.0, "soft_share", 0.5, inside), N),
+    ("soft_regime_in_window", "one 0.5, the others 0.51", lambda rows, ex: (
+        _set(rows, "Mod", 150.0, "soft_share", 0.51, inside),
+        _set(rows, "Mod", 150.0, "soft_share", 0.5, lambda c: c == 13)), P),
+    # 34 steps up of at most 0.01, at least 0.02 lower at 1000 N
+    ("sweep_share_falls", "step 0.009, 0.021 lower", lambda rows, ex:
+     _sweep_set(rows, "Mod", "friction_work_ratio_decay",
+                (0.80, 0.79, 0.78, 0.77, 0.779)), R),
+    ("sweep_share_falls", "step 0.011", lambda rows, ex: _sweep_set(
+        rows, "Mod", "friction_work_ratio_decay",
+        (0.80, 0.79, 0.78, 0.768, 0.779)), P),
+    ("sweep_share_falls", "0.019 lower", lambda rows, ex: _sweep_set(
+        rows, "Mod", "friction_work_ratio_decay",
+        (0.80, 0.79, 0.78, 0.77, 0.781)), N),
+    # 35 the advantage: steps up of at most 5 % of its 150 N value (0.04)
+    ("sweep_advantage_weakens", "step 4.75 %",
+     _sweep_advantage((0.04, 0.035, 0.0369, 0.025, 0.02)), R),
+    ("sweep_advantage_weakens", "step 5.25 %",
+     _sweep_advantage((0.04, 0.035, 0.0371, 0.025, 0.02)), N),
+    ("sweep_advantage_weakens", "none smaller at 1000 N",
+     _sweep_advantage((0.04, 0.035, 0.03, 0.025, 0.0401)), N),
+    # 36 the frequency: steps up of at most 0.1 % of its 150 N value
+    ("sweep_frequency_falls", "step 0.08 %",
+     _sweep_frequency((0.50, 0.49, 0.4904, 0.48, 0.47)), R),
+    ("sweep_frequency_falls", "step 0.12 %",
+     _sweep_frequency((0.50, 0.49, 0.4906, 0.48, 0.47)), N),
+]
+
+
+@pytest.mark.parametrize("key, change, expected", [
+    pytest.param(key, change, expected, id=f"{key}: {label}")
+    for key, label, change, expected in BOUNDARIES])
+def test_each_limit_of_each_finding(key, change, expected):
+    rows, more = paper_like(), extras()
+    change(rows, more)
+    item = verdicts(rows, more)[key]
+    assert item["verdict"] == expected, item
+    # the paper's estimators see the same columns here: the same verdict
+    for verdict, _ in item.get("estimators", {}).values():
+        assert verdict == expected, item
+
+
+def test_the_boundaries_cover_every_finding():
+    assert {key for key, *_ in BOUNDARIES} == {f.key for f in FINDINGS}
+    # each finding has a case of each verdict it can give
+    verdicts_of = {}
+    for key, _, _, expected in BOUNDARIES:
+        verdicts_of.setdefault(key, set()).add(expected)
+    assert all(REPRODUCED in v and len(v) >= 2
+               for v in verdicts_of.values()), verdicts_of
+
+
+def test_the_least_data_a_finding_needs_is_evaluated():
+    # two collectives inside the window and one on either side (11, 12,
+    # 13, 16 deg) are enough for the window's findings; two configurations
+    # for those comparing all of them
+    rows = [r for r in paper_like()
+            if r["collective_deg"] in (11.0, 12.0, 13.0, 16.0)]
+    v = verdicts(rows, extras())
+    for key in ("mod_dip", "no_dip_large", "bump_in_window"):
+        assert v[key]["verdict"] != NOT_EVALUATED, key
+    # a force sweep of four forces at two collectives is enough
+    rows = [r for r in paper_like() if r["force_n"] in (150.0, 1000.0)
+            or (r["collective_deg"] != SWEEP_COLLECTIVES[0]
+                and r["force_n"] != 500.0)]
+    v = verdicts(rows, extras())
+    for key in ("sweep_share_falls", "sweep_advantage_weakens",
+                "sweep_frequency_falls"):
+        assert v[key]["verdict"] != NOT_EVALUATED, key
+    # the fall of the share needs one collective beyond 14 deg
+    rows = [r for r in paper_like() if r["collective_deg"] <= 15.0]
+    assert verdicts(rows, extras())["share_falls_with_collective"][
+        "verdict"] != NOT_EVALUATED
+    pairs = {"lin_highest": "Lin", "linstiff_highest": "ModLinStiff",
+             "nofrict_lowest": "ModNoFrict"}
+    for key, name in pairs.items():
+        other = "Lin2" if name != "Lin2" else "Lin"
+        two = [r for r in paper_like() if r["config"] in (name, other)]
+        assert verdicts(two, extras())[key]["verdict"] != NOT_EVALUATED, key

@@ -95,14 +95,37 @@ def test_local_processes_end_to_end(local_study):
         [("Lin", 8.0), ("Lin", 14.0), ("Mod", 8.0), ("Mod", 14.0)]
     for row in rows:
         assert row["status"] == "ok" and row["error"] == ""
-        assert 0.3 < float(row["frequency_per_rev"]) < 0.8
-        assert 0 < float(row["damping_ratio"]) < 0.2
-        assert 0 < float(row["fit_damping_ratio"]) < 0.2
-        assert float(row["linearized_frequency_hz"]) > 0
+        # per rev is the FFT's Hz over the rotor speed
+        assert float(row["frequency_per_rev"]) == pytest.approx(
+            float(row["frequency_hz"]) * 2 * 3.141592653589793 / 44.4,
+            rel=1e-9)
+    # Lin is linear: its release is the lag mode of its linearization (the
+    # time domain against the eigenvalue; measured 0.13 % and 0.09 % in
+    # frequency over these 1.5 periods, held to 0.5 %; the damping as in
+    # tests/test_release.py, 10 % or 1.5e-4 where it is near zero)
+    lin = [r for r in rows if r["config"] == "Lin"]
+    for r in lin:
+        assert float(r["fit_frequency_hz"]) == pytest.approx(
+            float(r["linearized_frequency_hz"]), rel=5e-3)
+        assert float(r["fit_damping_ratio"]) == pytest.approx(
+            float(r["linearized_damping_ratio"]), rel=0.1, abs=1.5e-4)
+    # Mod: REGRESSION PINS (measured at 1e3359d, this fixture): fit
+    # frequency [Hz], fit damping, friction work ratio, friction share of
+    # the dissipation at 8 and 14 deg; held to 1e-4 in frequency, 1e-3 in
+    # the rest (rounding moves them by less than 1e-6; a worker process
+    # gives the same bits, test_resume_runs_only_the_missing_point)
     mod = [r for r in rows if r["config"] == "Mod"]
-    assert all(float(r["friction_work_ratio"]) > 0 for r in mod)
-    assert all(0 < float(r["friction_share_of_dissipation"]) <= 1
-               for r in mod)
+    expected = {8.0: (3.70784, 0.055181, 0.47171, 0.88792),
+                14.0: (3.62579, 0.073041, 0.47719, 0.81680)}
+    for r in mod:
+        f, zeta, ratio, share = expected[float(r["collective_deg"])]
+        assert float(r["fit_frequency_hz"]) == pytest.approx(f, rel=1e-4)
+        assert float(r["fit_damping_ratio"]) == pytest.approx(zeta,
+                                                              rel=1e-3)
+        assert float(r["friction_work_ratio"]) == pytest.approx(ratio,
+                                                                rel=1e-3)
+        assert float(r["friction_share_of_dissipation"]) == pytest.approx(
+            share, rel=1e-3)
     assert all(float(r["joint_angle_min_deg"]) <
                float(r["joint_angle_max_deg"]) for r in mod)
     assert [r["joint_angle_min_deg"] for r in rows if r["config"] == "Lin"] \
@@ -347,8 +370,16 @@ def test_lin2_factor_is_resolved_once_and_kept(tmp_path, monkeypatch):
     run_study(out, configs=["Lin2"], collectives_deg=[8.0], forces_n=[150.0],
               workers=1, **FAST)
     assert calls == ["Lin2"]
-    # Lin2 softened: below Lin's 0.65/rev
-    assert 0.3 < records[0]["result"]["frequency_per_rev"] < 0.62
+    # the release ran with the stored factor: Lin2 is linear, so its
+    # record is the lag mode of the blade softened by 0.5 at the root
+    # (measured 0.09 % apart over 1.5 periods, held to 0.5 %), and that is
+    # 4.3394 Hz (REGRESSION PIN, measured at 1e3359d; 1e-4: rounding moves
+    # it by 1e-9), 0.916 of Lin's 4.7352 Hz at 8 deg
+    result = records[0]["result"]
+    assert result["fit"]["frequency_hz"] == pytest.approx(
+        result["linearized"]["frequency_hz"], rel=5e-3)
+    assert result["linearized"]["frequency_hz"] == pytest.approx(4.3394,
+                                                                 rel=1e-4)
 
 
 def test_lin2_factor_failure_fails_only_its_points(tmp_path, monkeypatch):
@@ -377,19 +408,53 @@ def test_quick_study_and_report_end_to_end(capsys, tmp_path):
     with open(out / "summary.csv") as fh:
         rows = list(csv.DictReader(fh))
     assert len(rows) == 30 and all(r["status"] == "ok" for r in rows)
-    assert all(0.3 < float(r["frequency_per_rev"]) < 0.8 for r in rows)
+    at = {(r["config"], float(r["collective_deg"]), float(r["force_n"])): r
+          for r in rows}
+    # independent numbers: the linear configurations' releases are their
+    # lag modes (3 periods of 100 steps: measured within 0.05 %, held to
+    # 0.2 %; damping as in tests/test_release.py, to 10 % or, near zero
+    # thrust, 2e-4: measured 1.5e-4 at 8 deg, 1000 N), and Lin2's lag mode at
+    # its match point is Mod's release frequency there (matched on a
+    # release of the default steps, here 100 a period: measured 0.044 %)
+    for r in rows:
+        if r["config"] in ("Lin", "Lin2"):
+            assert float(r["fit_frequency_hz"]) == pytest.approx(
+                float(r["linearized_frequency_hz"]), rel=2e-3)
+            assert float(r["fit_damping_ratio"]) == pytest.approx(
+                float(r["linearized_damping_ratio"]), rel=0.1, abs=2e-4)
+    assert float(at[("Lin2", 8.0, 150.0)]["linearized_frequency_hz"]) == \
+        pytest.approx(float(at[("Mod", 8.0, 150.0)]["fit_frequency_hz"]),
+                      rel=2e-3)
+    # Mod at 150 N: REGRESSION PINS (measured at 1e3359d, this command):
+    # fit frequency [Hz] and friction work until decay at 8, 14, 20 deg;
+    # 1e-4 and 1e-3 (rounding moves them by 1e-8)
+    for deg, f, ratio in ((8.0, 3.75003, 0.79920), (14.0, 3.66433, 0.68185),
+                          (20.0, 3.76721, 0.44446)):
+        row = at[("Mod", deg, 150.0)]
+        assert float(row["fit_frequency_hz"]) == pytest.approx(f, rel=1e-4)
+        assert float(row["friction_work_ratio_decay"]) == pytest.approx(
+            ratio, rel=1e-3)
     text = (out / "comparison.md").read_text()
     from rotorlag.report.findings import FINDINGS
     assert text.count("\n## ") == len(FINDINGS) + 1        # and Table 1
     # the quick grid (8, 14, 20 deg at two forces) cannot resolve the
-    # 12-15 deg window or a force sweep: those findings alone are not
-    # evaluated, the rest are
-    unresolved = [line for line in text.splitlines()
+    # 12-15 deg window or a force sweep: those six findings (10, 16, 30 and
+    # 34-36) alone are not evaluated, the rest are
+    unresolved = [int(line[3:].split(".")[0]) for line in text.splitlines()
                   if line.startswith("## ") and "not evaluated" in line]
-    assert 0 < len(unresolved) <= 6
-    assert all("12-15 deg" in line or "depression" in line
-               or "force sweep" in line for line in unresolved)
+    assert unresolved == [10, 16, 30, 34, 35, 36]
+    # the verdicts of the whole study: a REGRESSION PIN of every number the
+    # findings read (measured at 1e3359d; a change of the model moves it,
+    # and docs/comparison.md with it)
+    assert "Verdicts: 6 not evaluated, 6 not reproduced, 7 partly, 17 " \
+        "reproduced (of 36 findings)" in text
     assert "| held-out | 5 |" in text and "- class: fitted" in text
+    # Table 1 as written: the paper's angles, to which the spring is tuned
+    # (tests/test_configurations.py: 3e-4 deg)
+    table = list(csv.DictReader(open(out / "table1.csv")))
+    for row in table:
+        assert float(row["sweep_angle_deg"]) == pytest.approx(
+            float(row["paper_deg"]), abs=1e-3)
     for name in ("fig16_mode_shapes.png", "fig17_18_trajectories.png",
                  "fig19_frequency.png", "fig20_damping.png",
                  "fig21_friction.png", "table1.csv"):
@@ -410,13 +475,16 @@ def test_dynamic_inflow_is_a_study_setting(capsys, tmp_path):
     frozen = run_study(tmp_path / "frozen", configs=["Lin"],
                        collectives_deg=[14.0], forces_n=[150.0], workers=1,
                        **FAST)[0]["result"]
-    # the option reaches the release test: Pitt-Peters inflow adds about
-    # 4 % to the lag damping here (0.0256 vs 0.0246)
+    # the option reaches the release test: Pitt-Peters inflow adds 8.1 %
+    # to the lag damping here (0.009493 vs 0.008785) and moves the
+    # frequency by -0.06 % (REGRESSION PINS, measured at 1e3359d; 1e-3 and
+    # 1e-4: rounding moves them by 1e-8). The frozen record is the
+    # linearization's lag mode (0.1 %, tests/test_release.py).
     dynamic = record["result"]
-    assert dynamic["fit"]["damping_ratio"] > 1.02 * frozen["fit"][
-        "damping_ratio"]
-    assert dynamic["frequency_hz"] == pytest.approx(frozen["frequency_hz"],
-                                                    rel=0.02)
+    assert dynamic["fit"]["damping_ratio"] / frozen["fit"][
+        "damping_ratio"] == pytest.approx(1.0806, rel=1e-3)
+    assert dynamic["fit"]["frequency_hz"] / frozen["fit"][
+        "frequency_hz"] == pytest.approx(0.99941, rel=1e-4)
     code, stdout, err = run(capsys, *argv)          # without the option
     assert code == 2 and "dynamic_inflow" in err
 

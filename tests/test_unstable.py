@@ -50,7 +50,18 @@ def test_campbell_aero_prints_damping_for_real(capsys):
                  "--modes", "2"]) == 0
     lines = capsys.readouterr().out.splitlines()
     i = next(i for i, line in enumerate(lines) if "[damping ratio]" in line)
-    assert 0 < float(lines[i + 1].split()[2].split("(")[0]) < 0.5
+    # the table prints the library's aeroelastic damping ratios, lag1 and
+    # flap1 at 44.4 rad/s (to the 4 decimals printed)
+    from rotorlag.analysis.modal import campbell
+    from rotorlag.inputs.blade import default_blade
+    from rotorlag.physics.aero import AeroSettings
+    res = campbell(default_blade(), [44.4], 0.0, n_modes=2, n_elements=4,
+                   aero=AeroSettings())
+    printed = [float(x) for x in lines[i + 1].split()[1:]]
+    assert printed == pytest.approx(
+        [res.damping_ratio[res.labels.index(m), 0] for m in ("lag1",
+                                                             "flap1")],
+        abs=5e-5)
 
 
 def test_release_and_backbone_mark_negative_damping(monkeypatch, capsys):
