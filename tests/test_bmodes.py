@@ -458,7 +458,12 @@ def test_smeared_point_masses_conserve_mass_moments_and_inertia(tmp_path):
     base = make_table().interpolate(table.r[i])
     half = 0.01 * (RADIUS - ROOT)
     assert table.mass[i] - base["mass"] == pytest.approx(3.0 / (2 * half))
-    assert base["cg_offset"] < table.cg_offset[i] < 0.03
+    # and its mass centre is the mass-weighted mean of the table's and
+    # the point mass's 0.03 m (to the ten printed digits: 1e-9)
+    added_mass = 3.0 / (2 * half)
+    assert table.cg_offset[i] == pytest.approx(
+        (base["mass"] * base["cg_offset"] + added_mass * 0.03)
+        / (base["mass"] + added_mass), rel=1e-9)
     # Away from the masses the table is unchanged.
     far = (table.r > 2.2) & (table.r < 3.5)
     np.testing.assert_allclose(table.mass[far],

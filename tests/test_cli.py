@@ -256,7 +256,12 @@ def test_trim_text_says_pitch_at_075r_and_negative_thrust(capsys):
     assert "note: negative thrust" in out
     thrust = float(out.split("thrust ")[1].split(" N")[0])
     inflow = float(out.split("inflow ratio ")[1].split()[0])
-    assert thrust < 0 and inflow < 0
+    # the trim's own numbers (tests/test_aero.py pins -12890.6 N) and the
+    # momentum inflow of a negative C_T, -sqrt(0.00292 / 2), to the
+    # printed digits
+    assert thrust == pytest.approx(-12890.6, abs=0.05)
+    ct = float(out.split("C_T ")[1].split(",")[0])
+    assert inflow == pytest.approx(-math.sqrt(-ct / 2), rel=2e-3)
     code, out, _ = run(capsys, "trim", "--collective", "8")
     assert "note: thrust near zero" in out
     code, out, _ = run(capsys, "trim", "--collective", "14")
