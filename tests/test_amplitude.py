@@ -68,3 +68,24 @@ def test_friction_makes_stability_amplitude_dependent(mod_map):
     at42 = [c for c in cycles if c["omega_rad_s"] == 42.0]
     assert [c["stable"] for c in at42] == [True]
     assert mod_map.to_dict()["limit_cycles"] == cycles
+
+
+def test_resonance_command_map(capsys):
+    """``rotorlag resonance --joint-amplitudes``: the map's JSON with the
+    limit cycles (the same numbers as the library's at 36 rad/s), and the
+    combinations it refuses."""
+    import json
+
+    from rotorlag.cli import main
+    assert main(["resonance", "--support", "skid", "--config", "Mod",
+                 "--omega", "36", "--joint-amplitudes",
+                 "0.0001,0.01,0.03,0.1,0.3,1", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert len(data["max_real_part_per_s"][0]) == 6
+    assert [c["stable"] for c in data["limit_cycles"]] == [True, False]
+    assert data["limit_cycles"][1]["joint_amplitude_deg"] == pytest.approx(
+        0.105, rel=0.02)
+    assert main(["resonance", "--support", "skid", "--config", "Mod",
+                 "--omega", "36", "--joint-amplitudes", "0.1",
+                 "--method", "floquet"]) == 2
+    assert "isotropic" in capsys.readouterr().err

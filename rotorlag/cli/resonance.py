@@ -44,6 +44,11 @@ def add_parser(sub):
                         "kicked sideways at 1 cm/s; about 5 s of computing "
                         "per simulated second with 4 blades: give one or "
                         "two speeds) and fit its growth rate")
+    p.add_argument("--joint-amplitudes", metavar="DEG,...",
+                   help="the amplitude-dependent map instead: each blade's "
+                        "joint its equivalent spring and damper at these "
+                        "joint amplitudes of the whirl [deg] (a joint "
+                        "configuration; docs/resonance.md)")
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", metavar="FILE",
                    help="fixed-frame frequencies and real parts over speed")
@@ -76,6 +81,9 @@ def run(args):
     alike = not off and (dampers is None or len(set(dampers)) == 1)
     method = args.method or ("coleman" if blade.number_of_blades >= 3
                              and alike else "floquet")
+    if args.joint_amplitudes:
+        return _map(args, blade, config, support, omegas, off or dampers,
+                    method)
     result = rotor_resonance(blade, config, support, omegas,
                              math.radians(args.collective),
                              aero=not args.no_aero, dampers_off=off,
@@ -131,4 +139,46 @@ def run(args):
         (f"at {lo:.2f} rad/s" if lo == hi else f"{lo:.2f} to {hi:.2f} rad/s"
          + (" (to the end of the range)" if hi == end else ""))
         for lo, hi in ranges) if ranges else "nowhere in the speed range"))
+    return 0
+
+
+def _map(args, blade, config, support, omegas, dissimilar, method):
+    """``--joint-amplitudes``: the amplitude-dependent stability map and
+    its limit cycles (isotropic rotors, Coleman)."""
+    import json
+
+    from rotorlag.rotor.amplitude import stability_map
+    if dissimilar or method != "coleman" or args.time_domain is not None:
+        raise UsageError("--joint-amplitudes: the map is for isotropic "
+                         "rotors of 3 or more blades by Coleman (no "
+                         "--dampers-off, --dampers, --method floquet or "
+                         "--time-domain)")
+    amplitudes = np.radians(parse_list(args.joint_amplitudes,
+                                       "--joint-amplitudes"))
+    if not np.all(amplitudes > 0) or not np.all(
+            amplitudes <= math.radians(10.0)):
+        raise UsageError(f"--joint-amplitudes {args.joint_amplitudes}: "
+                         f"give positive amplitudes up to 10 deg")
+    result = stability_map(blade, config, support, omegas, amplitudes,
+                           math.radians(args.collective),
+                           aero=not args.no_aero, n_elements=args.elements,
+                           n_modes=args.modes)
+    if args.json:
+        print(json.dumps(result.to_dict()))
+        return 0
+    print(f"amplitude-dependent ground resonance of {blade.name} x "
+          f"{blade.number_of_blades} ({config.name}) on {support.name}, "
+          f"collective {args.collective:g} deg: largest real part [1/s]")
+    print("  omega [rad/s] \\ joint [deg] " + " ".join(
+        f"{math.degrees(a):9.4f}" for a in amplitudes))
+    for om, row in zip(result.omega, result.max_real_part):
+        print(f"  {om:27.3f} " + " ".join(f"{r:+9.4f}" for r in row))
+    cycles = result.limit_cycles()
+    for c in cycles:
+        print(f"  limit cycle at {c['omega_rad_s']:.3f} rad/s: joint "
+              f"{c['joint_amplitude_deg']:.4f} deg (tip "
+              f"{1e3 * c['amplitude_m']:.1f} mm), "
+              f"{'stable' if c['stable'] else 'unstable'}")
+    if not cycles:
+        print("  no limit cycle in the amplitude range")
     return 0
