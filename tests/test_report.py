@@ -95,12 +95,12 @@ def force_sweep(rows):
     return out
 
 
-def _sweep_set(rows, config, key, values):
+def _sweep_set(rows, config, key, values, collectives=SWEEP_COLLECTIVES):
     """Set ``key`` of ``config`` over the forces 150, 300, 500, 700, 1000 N
-    to ``values`` at every sweep collective."""
+    to ``values`` at every sweep collective (or at ``collectives``)."""
     forces = (150.0,) + SWEEP_FORCES + (1000.0,)
     for f, v in zip(forces, values):
-        _set(rows, config, f, key, v, lambda c: c in SWEEP_COLLECTIVES)
+        _set(rows, config, f, key, v, lambda c: c in collectives)
 
 
 def extras():
@@ -714,24 +714,41 @@ def _bumps(x, y):
     return change
 
 
-def _sweep_advantage(adv):
+def _sweep_advantage(adv, bad=()):
     """ModNoFrict's damping 0.01 over the sweep, Mod's and ModLinStiff's
-    0.01 + ``adv``."""
+    0.01 + ``adv``, but ``bad`` ((config, collective) pairs) with an
+    advantage growing with the force."""
     def change(rows, ex):
         for key in DAMP:
             _sweep_set(rows, "ModNoFrict", key, (0.01,) * 5)
             for name in ("Mod", "ModLinStiff"):
                 _sweep_set(rows, name, key, tuple(0.01 + a for a in adv))
+            for name, c in bad:
+                _sweep_set(rows, name, key, tuple(0.01 + a for a in adv[::-1]),
+                           (c,))
     return change
 
 
-def _sweep_frequency(values):
+def _sweep_frequency(values, bad=()):
+    """Mod's and ModLinStiff's frequency over the sweep ``values``, but
+    ``bad`` ((config, collective) pairs) rising with the force."""
     def change(rows, ex):
         for name in ("Mod", "ModLinStiff"):
             for key in FREQ:
                 _sweep_set(rows, name, key, tuple(
                     7.07 * v if key.endswith("hz") else v for v in values))
+        for name, c in bad:
+            for key in FREQ:
+                _sweep_set(rows, name, key, tuple(
+                    7.07 * v if key.endswith("hz") else v
+                    for v in values[::-1]), (c,))
     return change
+
+
+#: Three of the force sweep's six cases (its collectives, both models), and
+#: four.
+HALF = [("ModLinStiff", c) for c in SWEEP_COLLECTIVES]
+MORE = HALF + [("Mod", SWEEP_COLLECTIVES[0])]
 
 
 def _above_lowest(factor, force=None, where=lambda c: True):
@@ -752,6 +769,16 @@ def _above_lowest(factor, force=None, where=lambda c: True):
 
 def outside(c):
     return not inside(c)
+
+
+def _extra_collective(config, force, deg, **values):
+    """A row of ``config`` at ``force`` and the collective ``deg`` (a copy
+    of its 8 deg row with ``values``)."""
+    def change(rows, ex):
+        row = next(r for r in rows if r["config"] == config
+                   and r["force_n"] == force and r["collective_deg"] == 8.0)
+        rows.append(dict(row, collective_deg=deg, **values))
+    return change
 
 
 def _over_force(rows, config, keys, source, force, factor,
@@ -909,6 +936,8 @@ BOUNDARIES = [
         rows, "Mod", 150.0, "f", (1 - 0.0051) / 0.97, inside), R),
     ("mod_dip", "0.49 % below", lambda rows, ex: _both(
         rows, "Mod", 150.0, "f", (1 - 0.0049) / 0.97, inside), P),
+    ("mod_dip", "0.01 % below", lambda rows, ex: _both(
+        rows, "Mod", 150.0, "f", (1 - 0.0001) / 0.97, inside), P),
     ("mod_dip", "0.01 % above", lambda rows, ex: _both(
         rows, "Mod", 150.0, "f", (1 + 0.0001) / 0.97, inside), N),
     # (partly, too: 0.5 % below the mean of all outside, where the window
@@ -987,6 +1016,9 @@ BOUNDARIES = [
     ("linstiff_highest", "1.01 % below Mod at 3 of 8", lambda rows, ex:
      _like(rows, "ModLinStiff", "Mod", 150.0, DAMP, 0.9899,
            lambda c: c < 11), P),
+    ("linstiff_highest", "1.01 % below Mod at 4 of 8", lambda rows, ex:
+     _like(rows, "ModLinStiff", "Mod", 150.0, DAMP, 0.9899,
+           lambda c: c < 12), N),
     ("linstiff_highest", "1.01 % below Mod", lambda rows, ex: _like(
         rows, "ModLinStiff", "Mod", 150.0, DAMP, 0.9899), N),
     # 19 ModLinStiff and Mod damp alike in the window: 10 % (partly: 25 %)
@@ -1017,6 +1049,9 @@ BOUNDARIES = [
     ("friction_models_alike_large", "15.01 % at 6 of 13", lambda rows, ex:
      _like(rows, "ModLinStiff", "Mod", 1000.0, DAMP, 1.1501,
            lambda c: c < 14), P),
+    ("friction_models_alike_large", "15.01 % at 7 of 13", lambda rows, ex:
+     _like(rows, "ModLinStiff", "Mod", 1000.0, DAMP, 1.1501,
+           lambda c: c < 15), N),
     ("friction_models_alike_large", "15.01 %", lambda rows, ex: _like(
         rows, "ModLinStiff", "Mod", 1000.0, DAMP, 1.1501), N),
     # 23 zeta Lin2 / Lin within 25 % at 8 deg (0.9 here), below 0.8 at 20
@@ -1057,6 +1092,9 @@ BOUNDARIES = [
         1.0011, where=lambda c: c < 14), R),
     ("nofrict_lowest", "lowest at 6 of 13", _above_lowest(
         1.0011, where=lambda c: c < 15), N),
+    ("nofrict_lowest", "lowest at 7 of 13 at 150 N only", lambda rows, ex: (
+        _above_lowest(1.0011, 150.0, lambda c: c < 14)(rows, ex),
+        _above_lowest(1.0011, 1000.0)(rows, ex)), P),
     # 26 both friction models above ModNoFrict at 1000 N (partly: at most;
     # Mod the lower)
     ("friction_damps_large", "1.0005 x", lambda rows, ex: _like(
@@ -1089,6 +1127,8 @@ BOUNDARIES = [
      _plateau(0.90, 0.84, 0.84 - 6 * 0.0201), P),
     ("share_falls_with_collective", "no drop, 1.99 x the fall",
      _plateau(0.90, 0.84, 0.84 - 6 * 0.0199), N),
+    ("share_falls_with_collective", "7 deg, off the plateau, at 0.5",
+     _extra_collective("Mod", 150.0, 7.0, friction_work_ratio_decay=0.5), R),
     ("share_falls_with_collective", "rising plateau, a slight fall after",
      _plateau(0.84, 0.86, 0.86 - 6 * 0.0005), P),
     ("share_falls_with_collective", "rising plateau, level after",
@@ -1146,11 +1186,19 @@ BOUNDARIES = [
      _sweep_advantage((0.04, 0.035, 0.0371, 0.025, 0.02)), N),
     ("sweep_advantage_weakens", "none smaller at 1000 N",
      _sweep_advantage((0.04, 0.035, 0.03, 0.025, 0.0401)), N),
+    ("sweep_advantage_weakens", "3 of 6 cases", _sweep_advantage(
+        (0.04, 0.035, 0.03, 0.025, 0.02), HALF), P),
+    ("sweep_advantage_weakens", "2 of 6 cases", _sweep_advantage(
+        (0.04, 0.035, 0.03, 0.025, 0.02), MORE), N),
     # 36 the frequency: steps up of at most 0.1 % of its 150 N value
     ("sweep_frequency_falls", "step 0.08 %",
      _sweep_frequency((0.50, 0.49, 0.4904, 0.48, 0.47)), R),
     ("sweep_frequency_falls", "step 0.12 %",
      _sweep_frequency((0.50, 0.49, 0.4906, 0.48, 0.47)), N),
+    ("sweep_frequency_falls", "3 of 6 cases", _sweep_frequency(
+        (0.50, 0.49, 0.48, 0.48, 0.47), HALF), P),
+    ("sweep_frequency_falls", "2 of 6 cases", _sweep_frequency(
+        (0.50, 0.49, 0.48, 0.48, 0.47), MORE), N),
 ]
 
 
@@ -1194,10 +1242,13 @@ def test_the_least_data_a_finding_needs_is_evaluated():
     for key in ("sweep_share_falls", "sweep_advantage_weakens",
                 "sweep_frequency_falls"):
         assert v[key]["verdict"] != NOT_EVALUATED, key
-    # the fall of the share needs one collective beyond 14 deg
-    rows = [r for r in paper_like() if r["collective_deg"] <= 15.0]
-    assert verdicts(rows, extras())["share_falls_with_collective"][
-        "verdict"] != NOT_EVALUATED
+    # the fall of the share needs two collectives of 8-14 deg and one
+    # beyond 14 deg
+    for kept, evaluated in (((8.0, 14.0, 15.0), True), ((8.0, 15.0), False),
+                            ((8.0, 12.0, 14.0), False)):
+        rows = [r for r in paper_like() if r["collective_deg"] in kept]
+        assert (verdicts(rows, extras())["share_falls_with_collective"][
+            "verdict"] != NOT_EVALUATED) == evaluated, kept
     pairs = {"lin_highest": "Lin", "linstiff_highest": "ModLinStiff",
              "nofrict_lowest": "ModNoFrict"}
     for key, name in pairs.items():
