@@ -26,18 +26,9 @@ from rotorlag.inputs.configurations import NAMES, load_configurations
 from rotorlag.model.energy import EnergyBalance
 from userfunctions import JointTorque
 from userfunctions.batched import BatchedLoads
+from timing import timed
 
 SPENT = {"callbacks": 0.0, "energy": 0.0}
-
-
-def timed(function, key):
-    def wrapper(*args, **kwargs):
-        t0 = time.perf_counter()
-        try:
-            return function(*args, **kwargs)
-        finally:
-            SPENT[key] += time.perf_counter() - t0
-    return wrapper
 
 
 def main():
@@ -46,11 +37,11 @@ def main():
     args = parser.parse_args()
     # every load user function is a BatchedLoads (the rotating-frame loads
     # and the airloads are summed into one)
-    BatchedLoads.__call__ = timed(BatchedLoads.__call__, "callbacks")
-    BatchedLoads.jacobian = timed(BatchedLoads.jacobian, "callbacks")
-    JointTorque.__call__ = timed(JointTorque.__call__, "callbacks")
-    EnergyBalance.record = timed(EnergyBalance.record, "energy")
-    EnergyBalance.arrays = timed(EnergyBalance.arrays, "energy")
+    BatchedLoads.__call__ = timed(BatchedLoads.__call__, "callbacks", SPENT)
+    BatchedLoads.jacobian = timed(BatchedLoads.jacobian, "callbacks", SPENT)
+    JointTorque.__call__ = timed(JointTorque.__call__, "callbacks", SPENT)
+    EnergyBalance.record = timed(EnergyBalance.record, "energy", SPENT)
+    EnergyBalance.arrays = timed(EnergyBalance.arrays, "energy", SPENT)
     integrate = dynamics.simulate
     spent = {}
 

@@ -23,18 +23,9 @@ from rotorlag.inputs.support import load_support
 from rotorlag.physics.aero import AeroSettings
 from rotorlag.rotor.time_domain import HubCoupling, RotorTimeDomain
 from userfunctions.batched import BatchedLoads
+from timing import timed
 
 SPENT = {"coupling": 0.0, "blades": 0.0}
-
-
-def timed(function, key):
-    def wrapper(*args, **kwargs):
-        t0 = time.perf_counter()
-        try:
-            return function(*args, **kwargs)
-        finally:
-            SPENT[key] += time.perf_counter() - t0
-    return wrapper
 
 
 def run(rotor, seconds, steps):
@@ -58,8 +49,8 @@ def main():
     # the callbacks, timed (class attributes: every instance)
     for name in ("mass_matrix", "force", "jacobian"):
         setattr(HubCoupling, name, timed(getattr(HubCoupling, name),
-                                         "coupling"))
-    BatchedLoads.__call__ = timed(BatchedLoads.__call__, "blades")
+                                         "coupling", SPENT))
+    BatchedLoads.__call__ = timed(BatchedLoads.__call__, "blades", SPENT)
     revolution = 2 * math.pi / omega
     print(f"default rotor, 4 blades (Lin), skid gear, {omega} rad/s, "
           f"{args.steps} steps a revolution, {args.seconds:g} s simulated")

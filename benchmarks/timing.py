@@ -13,3 +13,15 @@ def best(function, repeat):
         function()
         times.append(time.perf_counter() - start)
     return min(times)
+
+
+def timed(function, key, spent):
+    """``function`` wrapped to add its wall time [s] to ``spent[key]``
+    (the benchmarks' shares of Python callbacks)."""
+    def wrapper(*args, **kwargs):
+        t0 = time.perf_counter()
+        try:
+            return function(*args, **kwargs)
+        finally:
+            spent[key] += time.perf_counter() - t0
+    return wrapper

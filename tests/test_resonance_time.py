@@ -100,6 +100,23 @@ def test_blade_on_a_massive_hub_is_the_single_blade(blade, lin):
     assert np.abs(res.hub).max() < 1e-7
 
 
+def kicked_growth_is(rotor, unstable):
+    """Kick the hub sideways (1 cm/s), integrate 3 s at 100 steps a
+    revolution and check the matrix pencil (order 12, after 0.5 s) of the
+    hub's lateral and longitudinal motion and of the cyclic lag (cos, sin)
+    against the eigenvalue ``unstable``: real part 5 %, frequency 0.5 %.
+    Returns the record."""
+    rotor.set_state(hub_velocity=(0.0, 0.01))
+    res = rotor.simulate(3.0, steps_per_revolution=100)
+    for signal in (res.hub[:, 1], res.hub[:, 0], res.cyclic_lag[:, 0],
+                   res.cyclic_lag[:, 1]):
+        pole, _, _ = growth_rate(res.time, signal, order=12, start=0.5,
+                                 decimate=4)
+        assert pole.real == pytest.approx(unstable.real, rel=0.05)
+        assert pole.imag == pytest.approx(unstable.imag, rel=0.005)
+    return res
+
+
 @pytest.mark.validation(
     reference="Coleman's largest real part (rotorlag.rotor.resonance, "
               "default rotor Lin on the skid gear, 46 rad/s, in vacuo)",
@@ -123,14 +140,7 @@ def test_growth_on_the_skid_gear_is_coleman(blade, lin):
     assert unstable.real == pytest.approx(coleman.max_real_part[0])
     assert unstable.real > 0.3
     rotor = RotorTimeDomain(blade, lin, support, OMEGA)
-    rotor.set_state(hub_velocity=(0.0, 0.01))
-    res = rotor.simulate(3.0, steps_per_revolution=100)
-    for signal in (res.hub[:, 1], res.hub[:, 0], res.cyclic_lag[:, 0],
-                   res.cyclic_lag[:, 1]):
-        pole, _, _ = growth_rate(res.time, signal, order=12, start=0.5,
-                                 decimate=4)
-        assert pole.real == pytest.approx(unstable.real, rel=0.05)
-        assert pole.imag == pytest.approx(unstable.imag, rel=0.005)
+    res = kicked_growth_is(rotor, unstable)
     # small enough to stay linear: the hub moves millimetres
     assert np.abs(res.hub).max() < 5e-3
 
@@ -155,14 +165,7 @@ def test_growth_with_airloads_is_coleman(blade, lin):
     assert unstable.real > 0.3
     rotor = RotorTimeDomain(blade, lin, support, omega, collective,
                             aero=AeroSettings())
-    rotor.set_state(hub_velocity=(0.0, 0.01))
-    res = rotor.simulate(3.0, steps_per_revolution=100)
-    for signal in (res.hub[:, 1], res.hub[:, 0], res.cyclic_lag[:, 0],
-                   res.cyclic_lag[:, 1]):
-        pole, _, _ = growth_rate(res.time, signal, order=12, start=0.5,
-                                 decimate=4)
-        assert pole.real == pytest.approx(unstable.real, rel=0.05)
-        assert pole.imag == pytest.approx(unstable.imag, rel=0.005)
+    kicked_growth_is(rotor, unstable)
 
 
 @pytest.mark.validation(
