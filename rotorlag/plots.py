@@ -424,3 +424,52 @@ def plot_resonance(result, path=None):
     low.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
     fig.tight_layout()
     return finish(fig, path), (top, low)
+
+
+def plot_stability_map(result, path=None, runs=()):
+    """The amplitude-dependent stability map (:class:`rotorlag.rotor.
+    amplitude.StabilityMap`): the least-stable real part over rotor speed
+    and amplitude (joint [deg] or tip [mm], log scale) in colour, its zero
+    contour black (unstable where red), the limit cycles marked (filled:
+    stable, open: unstable), and time-domain runs (:func:`rotorlag.rotor.
+    amplitude.limit_cycle_run` dicts) as arrows from their start to their
+    end amplitude."""
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    by_tip = result.by_tip
+    scale = 1e3 if by_tip else 180 / math.pi
+    y = np.asarray(result.axis) * scale
+    real = result.max_real_part
+    limit = max(float(np.nanmax(np.abs(real))), 1e-9)
+    if len(result.omega) > 1 and len(y) > 1:
+        shade = ax.pcolormesh(result.omega, y, real.T, cmap="RdBu_r",
+                              vmin=-limit, vmax=limit, shading="nearest")
+        fig.colorbar(shade, ax=ax, label="largest real part [1/s]")
+        if np.nanmin(real) < 0 < np.nanmax(real):
+            ax.contour(result.omega, y, real.T, levels=[0.0], colors="k",
+                       linewidths=1.5)
+    for c in result.limit_cycles():
+        value = (c["amplitude_m"] * 1e3 if by_tip
+                 else c["joint_amplitude_deg"])
+        ax.plot(c["omega_rad_s"], value, "o", ms=7, mec="k",
+                mfc="k" if c["stable"] else "w")
+    for run in runs:
+        a = run["joint_amplitude_deg"]
+        if by_tip:
+            continue           # runs are in joint terms
+        ax.annotate("", (run["omega_rad_s"], a[-1]),
+                    (run["omega_rad_s"], run["start_joint_amplitude_deg"]),
+                    arrowprops=dict(arrowstyle="->", color="tab:green",
+                                    lw=1.8))
+        ax.plot(run["omega_rad_s"], a[-1], "s", color="tab:green", ms=6)
+    ax.set_yscale("log")
+    ax.set_xlabel("rotor speed $\\Omega$ [rad/s]")
+    ax.set_ylabel("tip lead amplitude [mm]" if by_tip
+                  else "joint amplitude [deg]")
+    info = result.info
+    ax.set_title(f"amplitude-dependent ground resonance: {info.get('config')}"
+                 f", collective {info.get('collective_deg', 0):.1f} deg "
+                 f"(zero contour black; limit cycles: filled stable, open "
+                 f"unstable; time domain green)", fontsize=8)
+    fig.tight_layout()
+    return finish(fig, path), ax

@@ -54,20 +54,99 @@ def test_vanishing_amplitude_is_the_stuck_rotor(blade, configs, support,
 
 def test_friction_makes_stability_amplitude_dependent(mod_map):
     """The default Mod on the skid gear at 8 deg (measured, a regression
-    of the describing-function map; the time domain's check is the next
-    step): unstable while the sliders stick, stable once they slide (a
-    stable limit cycle near 0.0165 deg joint, 3.9 mm tip), unstable again
-    above about 0.105 deg at 36 rad/s (an unstable limit cycle: the
-    friction's loss stiffness falls as 1/a while the joint softens)."""
+    of the describing-function map; the time domain's check is in
+    tests/test_limit_cycle.py): unstable while the sliders stick, stable
+    once they slide (a stable limit cycle at 0.01174 deg joint, 3.26 mm
+    tip, in the body x mode), unstable again above 0.1079 deg at 36 rad/s
+    (an unstable limit cycle in the body y mode: the friction's loss
+    stiffness falls as 1/a while the joint softens). The cycles are the
+    real part's roots, not the grid's interpolation (which put the stable
+    one at 0.0165 deg)."""
     cycles = mod_map.limit_cycles()
     at36 = [c for c in cycles if c["omega_rad_s"] == 36.0]
     assert [c["stable"] for c in at36] == [True, False]
-    assert at36[0]["joint_amplitude_deg"] == pytest.approx(0.0165, rel=0.02)
-    assert at36[1]["joint_amplitude_deg"] == pytest.approx(0.105, rel=0.02)
-    assert at36[0]["amplitude_m"] == pytest.approx(0.0039, rel=0.02)
+    assert [c["mode"] for c in at36] == ["body x", "body y"]
+    assert at36[0]["joint_amplitude_deg"] == pytest.approx(0.01174, rel=1e-3)
+    assert at36[1]["joint_amplitude_deg"] == pytest.approx(0.1079, rel=1e-3)
+    assert at36[0]["amplitude_m"] == pytest.approx(0.003261, rel=1e-3)
+    assert at36[0]["frequency_rad_s"] == pytest.approx(12.771, rel=1e-4)
     at42 = [c for c in cycles if c["omega_rad_s"] == 42.0]
     assert [c["stable"] for c in at42] == [True]
     assert mod_map.to_dict()["limit_cycles"] == cycles
+
+
+def test_limit_cycles_do_not_depend_on_the_grid(blade, configs, support,
+                                                mod_map):
+    """Another amplitude grid finds the same cycles (Brent's root to 1e-4
+    of the log amplitude: 1e-3 is ample), and the map over tip amplitudes
+    finds them at the same joint and tip amplitudes."""
+    other = stability_map(blade, configs["Mod"], support, [36.0],
+                          np.radians([0.004, 0.02, 0.05, 0.2]), THETA)
+    first = [c for c in mod_map.limit_cycles() if c["omega_rad_s"] == 36.0]
+    for a, b in zip(first, other.limit_cycles()):
+        assert b["joint_amplitude_deg"] == pytest.approx(
+            a["joint_amplitude_deg"], rel=1e-3)
+    tips = stability_map(blade, configs["Mod"], support, [36.0], None, THETA,
+                         tip_amplitudes=[0.002, 0.005, 0.01, 0.03])
+    assert tips.by_tip and tips.to_dict()["amplitude_axis"] == "tip"
+    for a, b in zip(first, tips.limit_cycles()):
+        assert b["stable"] == a["stable"]
+        assert b["joint_amplitude_deg"] == pytest.approx(
+            a["joint_amplitude_deg"], rel=1e-3)
+        assert b["amplitude_m"] == pytest.approx(a["amplitude_m"], rel=1e-3)
+
+
+def test_limit_cycle_scales_with_the_friction(blade, configs, support):
+    """Iwan sliders on a locally linear spring are homogeneous: slip
+    torques times f give the same equivalent joint at f times the
+    amplitude, so the stable cycle (in the spring's soft region) moves
+    by f exactly (measured 1e-5; 1e-3 allows for the spring's centre
+    shift)."""
+    cycles = {}
+    for f in (0.5, 2.0):
+        config = configs["Mod"].friction_scaled(f)
+        assert config.name == f"Mod friction x{f:g}"
+        m = stability_map(blade, config, support, [36.0],
+                          np.radians([0.002, 0.008, 0.03, 0.06]), THETA)
+        cycles[f] = m.limit_cycles()[0]
+    assert cycles[2.0]["joint_amplitude_deg"] == pytest.approx(
+        4 * cycles[0.5]["joint_amplitude_deg"], rel=1e-3)
+    assert cycles[2.0]["frequency_rad_s"] == pytest.approx(
+        cycles[0.5]["frequency_rad_s"], rel=1e-4)
+    with pytest.raises(Exception, match="no friction"):
+        configs["Lin"].friction_scaled(2.0)
+
+
+def test_equivalent_joint_is_the_rank_one_update(blade, configs):
+    """The blade with the joint's spring k and damper c, as the rank-one
+    update of the blade linearized at k = 0 (the map's), equals the blade
+    relinearized with the joint's torque k phi + c phi': 1e-9 of the
+    largest entry on the mass and stiffness (measured 1e-11); the damping
+    and the airload parts hold numerically differentiated airload
+    Jacobians, which differ by about 1e-7 between any two linearizations
+    (measured 9e-8 on the damping): 1e-6."""
+    from rotorlag.physics.aero import AeroSettings
+    from rotorlag.rotor.amplitude import _EquivalentBlade
+    from rotorlag.rotor.blades import linearized_blade
+    eq = _EquivalentBlade(blade, configs["Mod"], THETA, AeroSettings(), 9, 6)
+    eq.at(40.0)
+    k, c = 1.3e5, 850.0
+    fast = eq.with_joint(k, c)
+    lin = eq.linearizer
+    roots = [lin.model.root, lin.vacuum.root]
+    for r in roots:
+        r.torque.damper += c
+    try:
+        with roots[0].linear_joint(k), roots[1].linear_joint(k):
+            slow = linearized_blade(lin.model, lin.vacuum, lin.n_modes,
+                                    eq.tangent)
+    finally:
+        for r in roots:
+            r.torque.damper -= c
+    for name, tol in (("stiffness", 1e-9), ("damping", 1e-6), ("mass", 1e-9),
+                      ("force_stiffness", 1e-6), ("force_damping", 1e-6)):
+        a, b = getattr(fast, name), getattr(slow, name)
+        assert np.abs(a - b).max() <= tol * np.abs(b).max(), name
 
 
 def test_resonance_command_map(capsys):
@@ -84,8 +163,15 @@ def test_resonance_command_map(capsys):
     assert len(data["max_real_part_per_s"][0]) == 6
     assert [c["stable"] for c in data["limit_cycles"]] == [True, False]
     assert data["limit_cycles"][1]["joint_amplitude_deg"] == pytest.approx(
-        0.105, rel=0.02)
-    assert main(["resonance", "--support", "skid", "--config", "Mod",
-                 "--omega", "36", "--joint-amplitudes", "0.1",
-                 "--method", "floquet"]) == 2
-    assert "isotropic" in capsys.readouterr().err
+        0.1079, rel=1e-3)
+    for bad, said in ((["--method", "floquet"], "isotropic"),
+                      (["--amplitudes", "0.01"], "not both"),
+                      (["--time-domain", "2"], "--disturbance"),
+                      (["--disturbance", "0.01"], "--disturbance")):
+        assert main(["resonance", "--support", "skid", "--config", "Mod",
+                     "--omega", "36", "--joint-amplitudes", "0.1"]
+                    + bad) == 2
+        assert said in capsys.readouterr().err
+    assert main(["resonance", "--support", "skid", "--omega", "36",
+                 "--disturbance", "0.01"]) == 2
+    assert "only with the map" in capsys.readouterr().err

@@ -49,6 +49,14 @@ def add_parser(sub):
                         "joint its equivalent spring and damper at these "
                         "joint amplitudes of the whirl [deg] (a joint "
                         "configuration; docs/resonance.md)")
+    p.add_argument("--amplitudes", metavar="M,...",
+                   help="the amplitude-dependent map over these tip lead "
+                        "amplitudes of the blade's lag mode [m] instead")
+    p.add_argument("--disturbance", metavar="DEG,...",
+                   help="with the map and --time-domain: start the full "
+                        "nonlinear rotor in the map's least-stable whirl "
+                        "with these joint amplitudes [deg] at each "
+                        "--omega, and report where the amplitude goes")
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", metavar="FILE",
                    help="fixed-frame frequencies and real parts over speed")
@@ -81,7 +89,7 @@ def run(args):
     alike = not off and (dampers is None or len(set(dampers)) == 1)
     method = args.method or ("coleman" if blade.number_of_blades >= 3
                              and alike else "floquet")
-    if args.joint_amplitudes:
+    if args.joint_amplitudes or args.amplitudes:
         return _map(args, blade, config, support, omegas, off or dampers,
                     method)
     result = rotor_resonance(blade, config, support, omegas,
@@ -90,6 +98,9 @@ def run(args):
                              method=method, n_elements=args.elements,
                              n_modes=args.modes, dampers=dampers)
     checks = []
+    if args.disturbance:
+        raise UsageError("--disturbance: only with the map (--amplitudes or "
+                         "--joint-amplitudes) and --time-domain")
     if args.time_domain is not None:
         if not 0.5 <= args.time_domain <= 60:
             raise UsageError(f"--time-domain {args.time_domain:g}: give 0.5 "
@@ -143,42 +154,90 @@ def run(args):
 
 
 def _map(args, blade, config, support, omegas, dissimilar, method):
-    """``--joint-amplitudes``: the amplitude-dependent stability map and
-    its limit cycles (isotropic rotors, Coleman)."""
+    """``--joint-amplitudes`` or ``--amplitudes``: the amplitude-dependent
+    stability map and its limit cycles (isotropic rotors, Coleman), and
+    with ``--time-domain`` and ``--disturbance`` the nonlinear rotor
+    started in the map's whirl."""
     import json
 
-    from rotorlag.rotor.amplitude import stability_map
-    if dissimilar or method != "coleman" or args.time_domain is not None:
-        raise UsageError("--joint-amplitudes: the map is for isotropic "
-                         "rotors of 3 or more blades by Coleman (no "
-                         "--dampers-off, --dampers, --method floquet or "
-                         "--time-domain)")
-    amplitudes = np.radians(parse_list(args.joint_amplitudes,
-                                       "--joint-amplitudes"))
-    if not np.all(amplitudes > 0) or not np.all(
-            amplitudes <= math.radians(10.0)):
-        raise UsageError(f"--joint-amplitudes {args.joint_amplitudes}: "
-                         f"give positive amplitudes up to 10 deg")
-    result = stability_map(blade, config, support, omegas, amplitudes,
-                           math.radians(args.collective),
-                           aero=not args.no_aero, n_elements=args.elements,
-                           n_modes=args.modes)
+    from rotorlag.rotor.amplitude import limit_cycle_run, stability_map
+    if dissimilar or method != "coleman":
+        raise UsageError("--joint-amplitudes/--amplitudes: the map is for "
+                         "isotropic rotors of 3 or more blades by Coleman "
+                         "(no --dampers-off, --dampers or --method floquet)")
+    if args.joint_amplitudes and args.amplitudes:
+        raise UsageError("give --joint-amplitudes or --amplitudes, not both")
+    if (args.time_domain is None) != (args.disturbance is None):
+        raise UsageError("the map's time domain needs both --time-domain "
+                         "SECONDS and --disturbance DEG,...")
+    if args.amplitudes:
+        tips = np.asarray(parse_list(args.amplitudes, "--amplitudes"))
+        if not np.all(tips > 0) or not np.all(tips <= 0.5):
+            raise UsageError(f"--amplitudes {args.amplitudes}: give tip "
+                             f"amplitudes above 0 and up to 0.5 m")
+        kw = {"tip_amplitudes": tips}
+    else:
+        amplitudes = np.radians(parse_list(args.joint_amplitudes,
+                                           "--joint-amplitudes"))
+        if not np.all(amplitudes > 0) or not np.all(
+                amplitudes <= math.radians(10.0)):
+            raise UsageError(f"--joint-amplitudes {args.joint_amplitudes}: "
+                             f"give positive amplitudes up to 10 deg")
+        kw = {"joint_amplitudes": amplitudes}
+    starts = []
+    if args.disturbance:
+        starts = parse_list(args.disturbance, "--disturbance")
+        if not all(0 < a <= 10 for a in starts):
+            raise UsageError(f"--disturbance {args.disturbance}: give "
+                             f"joint amplitudes above 0 and up to 10 deg")
+        if not 0.5 <= args.time_domain <= 60:
+            raise UsageError(f"--time-domain {args.time_domain:g}: give 0.5 "
+                             f"to 60 s (about 3 s of computing a simulated "
+                             f"second)")
+    collective = math.radians(args.collective)
+    result = stability_map(blade, config, support, omegas,
+                           collective=collective, aero=not args.no_aero,
+                           n_elements=args.elements, n_modes=args.modes, **kw)
+    runs = [limit_cycle_run(blade, config, support, om, math.radians(a),
+                            args.time_domain, collective,
+                            aero=not args.no_aero, n_elements=args.elements,
+                            windows=max(2, int(round(args.time_domain))))
+            for om in omegas for a in starts]
+    if args.plot:
+        result.plot(args.plot, runs)
     if args.json:
-        print(json.dumps(result.to_dict()))
+        out = result.to_dict()
+        if runs:
+            out["time_domain"] = runs
+        print(json.dumps(out))
         return 0
     print(f"amplitude-dependent ground resonance of {blade.name} x "
           f"{blade.number_of_blades} ({config.name}) on {support.name}, "
           f"collective {args.collective:g} deg: largest real part [1/s]")
-    print("  omega [rad/s] \\ joint [deg] " + " ".join(
-        f"{math.degrees(a):9.4f}" for a in amplitudes))
+    if result.by_tip:
+        header, values = "tip [mm]", 1e3 * result.axis
+    else:
+        header, values = "joint [deg]", np.degrees(result.axis)
+    print(f"  omega [rad/s] \\ {header} " + " ".join(
+        f"{v:9.4f}" for v in values))
     for om, row in zip(result.omega, result.max_real_part):
-        print(f"  {om:27.3f} " + " ".join(f"{r:+9.4f}" for r in row))
+        print(f"  {om:{len(header) + 17}.3f} " + " ".join(
+            f"{r:+9.4f}" for r in row))
     cycles = result.limit_cycles()
     for c in cycles:
         print(f"  limit cycle at {c['omega_rad_s']:.3f} rad/s: joint "
               f"{c['joint_amplitude_deg']:.4f} deg (tip "
-              f"{1e3 * c['amplitude_m']:.1f} mm), "
-              f"{'stable' if c['stable'] else 'unstable'}")
+              f"{1e3 * c['amplitude_m']:.2f} mm), "
+              f"{'stable' if c['stable'] else 'unstable'}, {c['mode']} at "
+              f"{c['frequency_rad_s']:.3f} rad/s")
     if not cycles:
         print("  no limit cycle in the amplitude range")
+    for r in runs:
+        a = r["joint_amplitude_deg"]
+        print(f"  time domain at {r['omega_rad_s']:.3f} rad/s from "
+              f"{r['start_joint_amplitude_deg']:.4f} deg ({r['whirl']['mode']}"
+              f"; {r['wall_time_s']:.0f} s of computing): joint amplitude "
+              + " ".join(f"{v:.4f}" for v in a) + " deg at t = "
+              + " ".join(f"{t:.1f}" for t in r["time_s"]) + " s; hub at "
+              f"{r['hub_frequency_rad_s']:.3f} rad/s")
     return 0

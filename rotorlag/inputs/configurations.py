@@ -156,6 +156,27 @@ class Configuration:
         """The same configuration with friction removed (sliding tangent)."""
         return dataclasses.replace(self, friction=False)
 
+    def friction_scaled(self, factor):
+        """The same configuration with every slip torque times ``factor``
+        (its friction coefficients, or its constant slip torques), named
+        ``"<name> friction x<factor>"``: the friction-torque variations
+        of a study."""
+        rom = self.rom
+        if not self.has_friction or rom is None or rom.friction is None:
+            raise BladeDataError(f"{self.source}: config.{self.name} has no "
+                                 f"friction to scale")
+        if not factor > 0:
+            raise BladeDataError(f"friction factor {factor}: must be "
+                                 f"positive")
+        if rom.friction_coefficients is not None:
+            rom = dataclasses.replace(rom, friction_coefficients=tuple(
+                factor * mu for mu in rom.friction_coefficients))
+        else:
+            rom = dataclasses.replace(rom, friction=Iwan(
+                rom.friction.k, [factor * t for t in rom.friction.slip]))
+        return dataclasses.replace(
+            self, rom=rom, name=f"{self.name} friction x{factor:g}")
+
 
 def _number(table, key, where, default=None):
     value = table.get(key, default)

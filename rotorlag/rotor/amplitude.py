@@ -5,88 +5,114 @@ multiblade analysis of :mod:`rotorlag.rotor.resonance`.
 
 At a rotor speed and a joint amplitude ``a`` (every blade's, the cyclic
 whirl moves them alike) the joint torque's first harmonic gives ``k_eq``
-and the loss stiffness ``k_loss`` (about the trim angle, the cycle centred
-where the spring's mean torque balances the blade's static restoring, as
-in the backbone). The blade's own lag motion in the whirl oscillates at
-``w_r = |Omega - w_f|`` in its rotating frame, ``w_f`` the fixed-frame
-frequency of the least-stable (regressing) mode, so the damper is
-``c_eq = k_loss / w_r``: ``w_r`` is iterated with the mode until the
-fixed-frame frequency changes by less than 1e-6 of itself (at most
-:data:`FREQUENCY_PASSES` passes). The least-stable real
-part over speed and amplitude is the stability map; along the amplitude,
-where it crosses zero there is a limit cycle, stable where the real part
-falls with the amplitude (a larger cycle decays back), unstable where it
-rises.
+and the loss stiffness ``k_loss`` (the cycle centred where the spring's
+mean torque balances the blade's static restoring, as in the backbone).
+The blade's own lag motion in the whirl oscillates at ``w_r = |Omega -
+w_f|`` in its rotating frame, ``w_f`` the fixed-frame frequency of the
+whirl, so the damper is ``c_eq = k_loss / w_r``: ``w_r`` is iterated with
+the mode until the fixed-frame frequency changes by less than 1e-6 of
+itself (at most :data:`FREQUENCY_PASSES` passes). A damper tuned to one
+mode's frequency is wrong for the others, so each of the tangent's
+:data:`WHIRLS` least-stable modes (the body modes and the regressing lag
+near resonance) is followed over the amplitudes with its own damper, and
+the map takes the least stable of them: the default rotor's unstable
+limit cycle at 36 rad/s is in the body y mode (15.2 rad/s) while its
+stable one is in the body x mode (12.8 rad/s); with body x's damper for
+both, the body y mode's friction damping was 11 % low. With a tip amplitude instead, the
+joint amplitude at each pass is the one whose single-blade lag mode
+(with that equivalent joint, at ``w_r``) has that tip lead.
+
+The least-stable real part over speed and amplitude is the stability
+map. Along the amplitude, where it changes sign between two amplitudes
+of the map, there is a limit cycle: its amplitude is the real part's root
+(Brent's method on the log of the amplitude, not the linear
+interpolation between the two, which misplaced the default rotor's
+stable cycle by 40 %), stable where the real part falls with the
+amplitude (a larger cycle decays back), unstable where it rises.
 
 On a configuration without a free joint (Lin, Lin2, a locked joint) the
 map does not depend on the amplitude and is the multiblade analysis.
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.optimize
 
 from rotorlag.analysis.backbone import LagSystem
 from rotorlag.analysis.lin2 import resolved
 from rotorlag.physics.aero import AeroSettings
 from rotorlag.physics.linear import one_blas_thread
 from rotorlag.rotor.blades import N_MODES, Linearizer, linearized_blade
-from rotorlag.rotor.stability import coleman_modes
-from rotorlag.rotor.system import RotorSystem
+from rotorlag.rotor.stability import coleman_modes, name_modes
+from rotorlag.rotor.system import RotorSystem, multiblade_harmonics
 
 #: The most passes of the whirl's rotating-frame frequency (module
 #: docstring).
 FREQUENCY_PASSES = 12
+#: Of a limit cycle's log amplitude (Brent's method), and of the joint
+#: amplitude of a tip amplitude.
+CYCLE_TOLERANCE = 1e-4
+#: The whirls followed: the tangent's least-stable modes (module
+#: docstring).
+WHIRLS = 3
+
+
+def _listed(values):
+    """A list (nested) of floats, None where nan (JSON has no nan)."""
+    return np.where(np.isnan(values), None, values).tolist()
 
 
 @dataclass
 class StabilityMap:
     """The least-stable real part [1/s] of the rotor over rotor speed
-    (rows) and joint amplitude (columns), with the mode's fixed-frame
-    frequency [rad/s] and the blades' equivalent joints."""
+    (rows) and amplitude (columns: the ``axis``, joint [rad] or tip [m]
+    as ``by_tip``), with the mode's fixed-frame frequency [rad/s], the
+    blades' equivalent joints, and the limit cycles (:meth:`
+    limit_cycles`). The joint and tip amplitudes of each point are those
+    of the equivalent joint there (nan on a configuration without a free
+    joint)."""
 
     omega: np.ndarray
-    joint_amplitude: np.ndarray        # [rad]
+    axis: np.ndarray
+    by_tip: bool
+    joint_amplitude: np.ndarray        # [rad] (n_speeds, n_amplitudes)
     tip_amplitude: np.ndarray          # [m] (the single blade's lag mode)
-    max_real_part: np.ndarray          # (n_speeds, n_amplitudes)
+    max_real_part: np.ndarray          # [1/s]
     frequency: np.ndarray              # [rad/s], the least-stable mode's
     stiffness: np.ndarray              # k_eq [N m/rad]
     damping: np.ndarray                # c_eq [N m s/rad]
+    cycles: list = field(default_factory=list)
     info: dict = field(default_factory=dict)
 
     def limit_cycles(self):
-        """Where the least-stable real part crosses zero along the
-        amplitude at each speed: ``{omega_rad_s, joint_amplitude_deg,
-        amplitude_m, stable}`` (edges interpolated linearly; stable where
-        the real part falls through zero as the amplitude grows)."""
-        out = []
-        a, tip = self.joint_amplitude, self.tip_amplitude
-        for i, om in enumerate(self.omega):
-            r = self.max_real_part[i]
-            for j in range(len(a) - 1):
-                if (r[j] > 0) != (r[j + 1] > 0):
-                    f = r[j] / (r[j] - r[j + 1])
-                    out.append({
-                        "omega_rad_s": float(om),
-                        "joint_amplitude_deg": math.degrees(
-                            float(a[j] + f * (a[j + 1] - a[j]))),
-                        "amplitude_m": float(tip[j] + f * (tip[j + 1]
-                                                           - tip[j])),
-                        "stable": bool(r[j] > 0)})
-        return out
+        """The limit cycles (module docstring): ``{omega_rad_s,
+        joint_amplitude_deg, amplitude_m, stable, frequency_rad_s, mode,
+        stiffness_nm_per_rad, damping_nms_per_rad}``, the amplitude in
+        joint and tip terms, the critical mode's fixed-frame frequency and
+        name, and the equivalent joint there."""
+        return list(self.cycles)
+
+    def plot(self, path=None, runs=()):
+        """The map's figure (:func:`rotorlag.plots.plot_stability_map`),
+        with time-domain ``runs`` (:func:`limit_cycle_run`'s dicts)."""
+        from rotorlag.plots import plot_stability_map
+        return plot_stability_map(self, path, runs)
 
     def to_dict(self):
         out = {"omega_rad_s": self.omega.tolist(),
-               "joint_amplitude_deg": np.degrees(
-                   self.joint_amplitude).tolist(),
-               "amplitude_m": self.tip_amplitude.tolist(),
+               "amplitude_axis": "tip" if self.by_tip else "joint",
+               "joint_amplitude_deg": _listed(np.degrees(
+                   self.joint_amplitude)),
+               "amplitude_m": _listed(self.tip_amplitude),
                "max_real_part_per_s": self.max_real_part.tolist(),
                "frequency_rad_s": self.frequency.tolist(),
-               "stiffness_nm_per_rad": self.stiffness.tolist(),
-               "damping_nms_per_rad": self.damping.tolist(),
+               "stiffness_nm_per_rad": _listed(self.stiffness),
+               "damping_nms_per_rad": _listed(self.damping),
                "limit_cycles": self.limit_cycles()}
         out.update(self.info)
         return out
@@ -94,12 +120,18 @@ class StabilityMap:
 
 class _EquivalentBlade:
     """One trimmed blade model (and its airload-free twin) whose joint can
-    be replaced by a spring ``k`` and damper ``c``."""
+    be replaced by a spring ``k`` and damper ``c``.
+
+    The joint's torque ``k phi + c phi'`` enters the Jacobians linearly,
+    as ``k G G^T`` and ``c G G^T`` (``G`` the joint angle's gradient) in
+    the stiffness and damping of the model and of its twin alike (the
+    airload parts do not change): the blade is linearized at each speed
+    with the joint at 0 and at 1 N m/rad, and every equivalent joint is
+    the rank-one update of the first by their difference."""
 
     def __init__(self, blade, config, collective, aero, n_elements, n_modes):
         self.linearizer = Linearizer(blade, config, collective, aero,
                                      n_elements, n_modes)
-        self.config = config
 
     def at(self, omega):
         """Trim at ``omega``; the tangent blade (the basis of the others),
@@ -110,103 +142,311 @@ class _EquivalentBlade:
         if model.root.free_joint:
             self.bias = model.root.angle(model)
             self.lag = LagSystem(model)
+            self.free = self._linearized(0.0)
+            self.joint = self._linearized(1.0).stiffness - self.free.stiffness
         return tangent
 
-    def with_joint(self, stiffness, damping):
+    def _linearized(self, stiffness):
         lin = self.linearizer
-        roots = [m.root for m in (lin.model, lin.vacuum) if m is not None]
-        saved = [r.torque.damper for r in roots]
-        try:
-            for r in roots:
-                r.torque.damper = saved[0] + damping
-            with roots[0].linear_joint(stiffness):
-                if len(roots) > 1:
-                    with roots[1].linear_joint(stiffness):
-                        return linearized_blade(lin.model, lin.vacuum,
-                                                lin.n_modes, self.tangent)
-                return linearized_blade(lin.model, None, lin.n_modes,
-                                        self.tangent)
-        finally:
-            for r, d in zip(roots, saved):
-                r.torque.damper = d
+        with contextlib.ExitStack() as stack:
+            for m in (lin.model, lin.vacuum):
+                if m is not None:
+                    stack.enter_context(m.root.linear_joint(stiffness))
+            return linearized_blade(lin.model, lin.vacuum, lin.n_modes,
+                                    self.tangent)
+
+    def with_joint(self, stiffness, damping):
+        """The blade with the joint's spring ``stiffness`` [N m/rad] and
+        the damper ``damping`` [N m s/rad] added to the configuration's
+        own (which the linearizations keep)."""
+        return dataclasses.replace(
+            self.free, stiffness=self.free.stiffness + stiffness * self.joint,
+            damping=self.free.damping + damping * self.joint)
+
+    def equivalent(self, a, w_r):
+        """The joint's describing function at the joint amplitude ``a``
+        [rad] and frequency ``w_r`` [rad/s], about the balanced centre."""
+        return self.linearizer.model.root.describing(
+            a, w_r, self.bias, self.lag.static_stiffness)
+
+    def joint_amplitude(self, tip, w_r):
+        """The joint amplitude [rad] whose single-blade lag mode has the
+        tip lead amplitude ``tip`` [m] at ``w_r`` [rad/s]: Brent's root of
+        the tip amplitude over the log of the joint amplitude (between
+        1e-3 and 1 rad per metre of tip lead)."""
+        def log_tip(x):
+            a = math.exp(x)
+            return math.log(a / self.joint_per_tip(self.equivalent(a, w_r),
+                                                  w_r) / tip)
+        return math.exp(scipy.optimize.brentq(
+            log_tip, math.log(1e-3 * tip), math.log(tip),
+            xtol=CYCLE_TOLERANCE))
+
+    def joint_per_tip(self, eq, w_r):
+        """The joint angle per tip lead of the single blade's lag mode with
+        the equivalent joint ``eq`` at the frequency ``w_r`` [rad/s]."""
+        return self.lag.eigen(eq.k_eq, eq.loss_stiffness / w_r,
+                              complex(0.0, w_r))[2]
 
 
-def stability_map(blade, config, support, omegas, joint_amplitudes,
+@dataclass
+class _Point:
+    """The rotor at one amplitude with one whirl's damper."""
+
+    mode: object                       # the whirl's RotorMode
+    system: RotorSystem
+    equivalent: object                 # the joint's Equivalent
+    damping: float                     # c_eq [N m s/rad]
+    joint: float                       # [rad]
+    frequency: float                   # w_r [rad/s]
+    tip: float = math.nan              # [m]
+
+
+class _Rotor:
+    """The rotor of :func:`stability_map` at one speed after another, its
+    whirls followed over the amplitudes (module docstring)."""
+
+    def __init__(self, blade, config, support, collective, aero, n_elements,
+                 n_modes, by_tip):
+        self.config = resolved(blade, config, n_elements)
+        self.air = AeroSettings() if aero and blade.aero is not None else None
+        self.n_blades = blade.number_of_blades
+        self.matrices = support.matrices()
+        self.by_tip = by_tip
+        self.passes = 0
+        self.blade = _EquivalentBlade(blade, self.config, collective,
+                                      self.air, n_elements,
+                                      n_modes or N_MODES)
+
+    @property
+    def free(self):
+        return self.config.root == "joint"
+
+    def system(self, blade_linear):
+        return RotorSystem([blade_linear] * self.n_blades, *self.matrices,
+                           self.omega)
+
+    def modes(self, system, named=True):
+        return coleman_modes(system, named)
+
+    def at(self, omega):
+        """Trim and linearize at ``omega``: the tangent's least-stable
+        mode, and its whirls (the eigenvalues to follow)."""
+        self.omega = omega
+        system = self.system(self.blade.at(omega))
+        modes = self.modes(system)
+        whirls = sorted(_whirls(modes, system),
+                        key=lambda m: -m.eigenvalue.real)[:WHIRLS]
+        return (max(modes, key=lambda m: m.eigenvalue.real),
+                [m.eigenvalue for m in whirls])
+
+    def follow(self, amplitude, whirl):
+        """One whirl at ``amplitude`` (of the axis), its rotating-frame
+        frequency iterated from the eigenvalue ``whirl``: a
+        :class:`_Point`."""
+        omega, eq_blade = self.omega, self.blade
+        for n_pass in range(1, FREQUENCY_PASSES + 1):
+            w_r = max(abs(omega - abs(whirl.imag)), 1e-3 * omega)
+            a = (eq_blade.joint_amplitude(amplitude, w_r) if self.by_tip
+                 else amplitude)
+            eq = eq_blade.equivalent(a, w_r)
+            c = eq.loss_stiffness / w_r
+            system = self.system(eq_blade.with_joint(eq.k_eq, c))
+            previous = whirl
+            mode = min(self.modes(system, named=False),
+                       key=lambda m: abs(m.eigenvalue - previous))
+            whirl = mode.eigenvalue
+            if abs(abs(whirl.imag) - abs(previous.imag)) <= 1e-6 * abs(
+                    whirl.imag):
+                break
+        self.passes = max(self.passes, n_pass)
+        return _Point(mode, system, eq, float(c), float(a), w_r,
+                      float(amplitude) if self.by_tip else math.nan)
+
+    def evaluate(self, amplitude, whirls):
+        """Every whirl followed at ``amplitude``: the least stable of them
+        (a :class:`_Point`, its mode named, its tip amplitude) and the
+        whirls' new eigenvalues."""
+        points = [self.follow(amplitude, w) for w in whirls]
+        worst = max(points, key=lambda p: p.mode.eigenvalue.real)
+        named = name_modes(worst.system, [worst.mode])[0]
+        tip = (worst.tip if self.by_tip else worst.joint
+               / self.blade.joint_per_tip(worst.equivalent, worst.frequency))
+        return (dataclasses.replace(worst, mode=named, tip=float(tip)),
+                [p.mode.eigenvalue for p in points])
+
+    def limit_cycle(self, low, high, whirls, stable):
+        """The limit cycle between the axis amplitudes ``low`` and
+        ``high`` where the least-stable real part changes sign: Brent's
+        root of the real part over the log of the amplitude (to
+        :data:`CYCLE_TOLERANCE` of it), every evaluation from the whirls
+        ``whirls`` at ``low``."""
+        found = {}
+
+        def real_part(x):
+            found[x] = self.evaluate(math.exp(x), whirls)[0]
+            return found[x].mode.eigenvalue.real
+
+        x = scipy.optimize.brentq(real_part, math.log(low), math.log(high),
+                                  xtol=CYCLE_TOLERANCE)
+        p = found[x] if x in found else self.evaluate(math.exp(x),
+                                                      whirls)[0]
+        return {"omega_rad_s": float(self.omega), "joint_amplitude_deg":
+                math.degrees(p.joint), "amplitude_m": p.tip, "stable":
+                bool(stable), "frequency_rad_s": abs(p.mode.eigenvalue.imag),
+                "mode": p.mode.name, "stiffness_nm_per_rad": p.equivalent.k_eq,
+                "damping_nms_per_rad": p.damping}
+
+
+def stability_map(blade, config, support, omegas, joint_amplitudes=None,
                   collective=0.0, aero=True, n_elements=9, n_modes=None,
-                  progress=None):
+                  progress=None, tip_amplitudes=None):
     """The :class:`StabilityMap` of ``config`` on ``blade``'s rotor on
-    ``support`` over ``omegas`` [rad/s] and ``joint_amplitudes`` [rad] at
+    ``support`` over ``omegas`` [rad/s] and ``joint_amplitudes`` [rad] (or
+    ``tip_amplitudes`` [m], the single blade's lag mode's tip lead) at
     ``collective`` [rad] (module docstring)."""
-    config = resolved(blade, config, n_elements)
-    air = AeroSettings() if aero and blade.aero is not None else None
+    if (joint_amplitudes is None) == (tip_amplitudes is None):
+        raise ValueError("give joint_amplitudes or tip_amplitudes")
+    by_tip = tip_amplitudes is not None
+    axis = np.asarray(tip_amplitudes if by_tip else joint_amplitudes, float)
     omegas = np.asarray(omegas, float)
-    amplitudes = np.asarray(joint_amplitudes, float)
-    n_blades = blade.number_of_blades
-    matrices = support.matrices()
-    shape = (len(omegas), len(amplitudes))
-    real, freq, k_eq, c_eq = (np.zeros(shape) for _ in range(4))
-    tip = np.full(len(amplitudes), np.nan)
-    passes = []
-    free = config.root == "joint"
-    eq_blade = _EquivalentBlade(blade, config, collective, air, n_elements,
-                                n_modes or N_MODES)
+    with one_blas_thread():
+        return _map(_Rotor(blade, config, support, collective, aero,
+                           n_elements, n_modes, by_tip), omegas, axis,
+                    collective, support, progress)
 
-    def modes_of(blade_linear, omega):
-        with one_blas_thread():
-            return coleman_modes(RotorSystem([blade_linear] * n_blades,
-                                             *matrices, omega))
 
-    def least_stable(modes):
-        return max(modes, key=lambda m: m.eigenvalue.real)
-
-    def nearest(modes, s):
-        return min(modes, key=lambda m: abs(m.eigenvalue - s))
-
+def _map(rotor, omegas, axis, collective, support, progress):
+    by_tip = rotor.by_tip
+    shape = (len(omegas), len(axis))
+    real, freq, k_eq, c_eq, joint, tip = (np.full(shape, np.nan)
+                                          for _ in range(6))
+    cycles = []
     for i, omega in enumerate(omegas):
-        tangent = eq_blade.at(omega)
-        modes = modes_of(tangent, omega)
-        if not free:
-            mode = least_stable(modes)
-            real[i], freq[i] = mode.eigenvalue.real, abs(mode.eigenvalue.imag)
+        worst, whirls = rotor.at(omega)
+        if not rotor.free:
+            real[i], freq[i] = worst.eigenvalue.real, abs(worst.eigenvalue.imag)
             continue
-        root = eq_blade.linearizer.model.root
-        # the whirl: the tangent's least-stable mode, followed over the
-        # amplitudes (the least-stable mode may be another one once the
-        # friction damps it)
-        whirl = least_stable(modes).eigenvalue
-        for j, a in enumerate(amplitudes):
-            for passes_done in range(1, FREQUENCY_PASSES + 1):
-                w_r = max(abs(omega - abs(whirl.imag)), 1e-3 * omega)
-                eq = root.describing(a, w_r, eq_blade.bias,
-                                     eq_blade.lag.static_stiffness)
-                c = eq.loss_stiffness / w_r
-                modes = modes_of(eq_blade.with_joint(eq.k_eq, c), omega)
-                previous, whirl = whirl, nearest(modes, whirl).eigenvalue
-                if abs(abs(whirl.imag) - abs(previous.imag)) <= 1e-6 * abs(
-                        whirl.imag):
-                    break
-            passes.append(passes_done)
-            worst = least_stable(modes)
-            real[i, j] = worst.eigenvalue.real
-            freq[i, j] = abs(worst.eigenvalue.imag)
-            k_eq[i, j], c_eq[i, j] = eq.k_eq, c
-            if i == 0:
-                tip[j] = _tip_amplitude(eq_blade, a, eq, w_r)
+        starts = []
+        for j, amplitude in enumerate(axis):
+            starts.append(whirls)
+            p, whirls = rotor.evaluate(amplitude, whirls)
+            real[i, j] = p.mode.eigenvalue.real
+            freq[i, j] = abs(p.mode.eigenvalue.imag)
+            k_eq[i, j], c_eq[i, j] = p.equivalent.k_eq, p.damping
+            joint[i, j], tip[i, j] = p.joint, p.tip
+        for j in range(len(axis) - 1):
+            if (real[i, j] > 0) != (real[i, j + 1] > 0):
+                cycles.append(rotor.limit_cycle(axis[j], axis[j + 1],
+                                                starts[j], real[i, j] > 0))
         if progress is not None:
             progress(i + 1, len(omegas))
+    if not rotor.free:
+        (tip if by_tip else joint)[:] = axis
     return StabilityMap(
-        omega=omegas, joint_amplitude=amplitudes, tip_amplitude=tip,
-        max_real_part=real, frequency=freq, stiffness=k_eq, damping=c_eq,
-        info={"config": config.name, "collective_deg":
-              math.degrees(collective), "aero": air is not None,
-              "number_of_blades": n_blades, "support": support.to_dict(),
-              "frequency_passes_max": max(passes, default=0)})
+        omega=omegas, axis=axis, by_tip=by_tip, joint_amplitude=joint,
+        tip_amplitude=tip, max_real_part=real, frequency=freq,
+        stiffness=k_eq, damping=c_eq, cycles=cycles,
+        info={"config": rotor.config.name, "collective_deg":
+              math.degrees(collective), "aero": rotor.air is not None,
+              "number_of_blades": rotor.n_blades,
+              "support": support.to_dict(),
+              "frequency_passes_max": rotor.passes})
 
 
-def _tip_amplitude(eq_blade, a, eq, w_r):
-    """The tip lead amplitude [m] of the single blade's lag mode with the
-    joint amplitude ``a`` [rad] and its equivalent joint ``eq`` at the
-    whirl's rotating-frame frequency ``w_r`` [rad/s]."""
-    _, _, ratio = eq_blade.lag.eigen(eq.k_eq, eq.loss_stiffness / w_r,
-                                     complex(0.0, w_r))
-    return a / ratio
+def whirl_at(blade, config, support, omega, joint_amplitude, collective=0.0,
+             aero=True, n_elements=9, n_modes=None):
+    """The map's point at ``omega`` [rad/s] and ``joint_amplitude`` [rad]:
+    the least stable of the followed whirls (a :class:`_Point`: its mode,
+    multiblade system, equivalent joint and damper), for a time-domain
+    start in it (:meth:`rotorlag.rotor.time_domain.RotorTimeDomain.
+    set_whirl`). The whirls are followed from the tangent's over
+    amplitudes rising by factors of 2 to ``joint_amplitude``, as in the
+    map."""
+    rotor = _Rotor(blade, config, support, collective, aero, n_elements,
+                   n_modes, False)
+    with one_blas_thread():
+        return _whirl_at(rotor, omega, joint_amplitude)
+
+
+def _whirl_at(rotor, omega, joint_amplitude):
+    _, whirls = rotor.at(omega)
+    if not rotor.free:
+        raise ValueError(f"configuration '{rotor.config.name}' has no free "
+                         f"joint")
+    steps = max(1, math.ceil(math.log2(joint_amplitude / 1e-5)))
+    for a in np.geomspace(1e-5, joint_amplitude, steps + 1):
+        point, whirls = rotor.evaluate(a, whirls)
+    return point
+
+
+def _whirls(modes, system):
+    """The modes that move the hub: more than half of their mass-weighted
+    motion in the cyclic multiblade coordinates and the hub (not the
+    collective and reactionless ones, which the hub does not feel and
+    whose stability is the single blade's)."""
+    kinds = [kind for _, kind, _ in multiblade_harmonics(system.n_blades)]
+    weight, n = system.multiblade_weight(), system.n
+    out = []
+    for m in modes:
+        x = weight * np.abs(m.shape)**2
+        cyclic = sum(x[j * n:(j + 1) * n].sum() for j, kind in
+                     enumerate(kinds) if kind in "cs") + x[-2:].sum()
+        if cyclic > 0.5 * x.sum():
+            out.append(m)
+    return out
+
+
+def limit_cycle_run(blade, config, support, omega, joint_amplitude, seconds,
+                    collective=0.0, start=None, aero=True, n_elements=9,
+                    steps_per_revolution=35, windows=6):
+    """The full nonlinear rotor (:class:`rotorlag.rotor.time_domain.
+    RotorTimeDomain`, every blade with its root model) started in the
+    map's whirl at ``omega`` [rad/s] and ``joint_amplitude`` [rad] (its
+    shape; its size ``start`` [rad], default the same), integrated for
+    ``seconds``: where the joint amplitude goes.
+
+    Every blade's joint angle is fitted by a sinusoid (:func:`rotorlag.
+    rotor.time_domain.sinusoid`) in ``windows`` equal windows of the
+    record, from the whirl's rotating-frame frequency ``|Omega - w_f|``;
+    the hub's larger in-plane motion likewise from ``w_f``. Returns a dict:
+    ``time_s`` (window centres), ``joint_amplitude_deg`` (the blades'
+    mean per window), ``joint_frequency_rad_s`` and ``hub_frequency_rad_s``
+    (last window), ``start_joint_amplitude_deg``, the predicted ``whirl`` (``frequency_rad_s``,
+    ``mode``, ``max_real_part_per_s``) and ``wall_time_s``."""
+    from rotorlag.rotor.time_domain import RotorTimeDomain, sinusoid
+    point = whirl_at(blade, config, support, omega, joint_amplitude,
+                     collective, aero, n_elements)
+    air = AeroSettings() if aero and blade.aero is not None else None
+    rotor = RotorTimeDomain(blade, resolved(blade, config, n_elements),
+                            support, omega, collective, n_elements, air)
+    first = [m.root.history_length() for m in rotor.models]
+    start = joint_amplitude if start is None else start
+    rotor.set_whirl(point.system, point.mode, start)
+    res = rotor.simulate(seconds, steps_per_revolution=steps_per_revolution,
+                         initial_accelerations=False)
+    w_f = abs(point.mode.eigenvalue.imag)
+    w_r = abs(omega - w_f)
+    records = [m.root.records(k) for m, k in zip(rotor.models, first)]
+    edges = np.linspace(0.0, seconds, windows + 1)
+    amplitude, joint_frequency = [], None
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        fits = []
+        for r in records:
+            keep = (r["time"] >= lo) & (r["time"] <= hi)
+            fits.append(sinusoid(r["time"][keep], r["angle"][keep], w_r))
+        amplitude.append(math.degrees(np.mean([f[0] for f in fits])))
+        joint_frequency = float(np.mean([f[1] for f in fits]))
+    keep = res.time >= edges[-2]
+    hub = res.hub[keep]
+    axis = int(np.argmax(np.ptp(hub, axis=0)))
+    _, hub_frequency = sinusoid(res.time[keep], hub[:, axis], w_f)
+    return {"omega_rad_s": float(omega),
+            "start_joint_amplitude_deg": math.degrees(start),
+            "time_s": (0.5 * (edges[:-1] + edges[1:])).tolist(),
+            "joint_amplitude_deg": amplitude,
+            "joint_frequency_rad_s": joint_frequency,
+            "hub_frequency_rad_s": hub_frequency,
+            "whirl": {"frequency_rad_s": w_f, "mode": point.mode.name,
+                      "max_real_part_per_s": point.mode.eigenvalue.real},
+            "wall_time_s": res.wall_time}

@@ -57,15 +57,23 @@ def _eig(m, d, k):
     return np.linalg.eig(a)
 
 
-def coleman_modes(system):
+def coleman_modes(system, named=True):
     """The modes of an isotropic rotor of N >= 3 blades from its
-    multiblade system, sorted by frequency (non-oscillating ones last)."""
+    multiblade system, sorted by frequency (non-oscillating ones last);
+    ``named``: False leaves the names empty and the order that of the
+    eigensolver (:func:`name_modes` names them later)."""
     m, d, k = system.coleman()
     values, vectors = _eig(m, d, k)
     keep = values.imag >= -1e-12 * np.abs(values).max()
     size = system.size
     modes = [RotorMode(complex(s), "", v[:size])
              for s, v in zip(values[keep], vectors[:, keep].T)]
+    return name_modes(system, modes) if named else modes
+
+
+def name_modes(system, modes):
+    """``modes`` of the multiblade ``system`` named and sorted by
+    frequency (as :func:`coleman_modes`)."""
     return _named(system, modes, system.multiblade_weight())
 
 

@@ -57,6 +57,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.optimize
 
 import exudyn as exu
 from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2
@@ -68,6 +69,7 @@ from rotorlag.physics.frames import tait_bryan_local_g, tait_bryan_to_matrix
 from rotorlag.physics.identification import signal_poles
 from rotorlag.physics.rotating import cross
 from rotorlag.rotor.blades import blade_configurations
+from rotorlag.rotor.system import multiblade_harmonics
 from userfunctions import compiled
 from userfunctions.hub import hub_terms
 
@@ -467,6 +469,61 @@ class RotorTimeDomain:
     def phases(self):
         return self.coupling.phases.copy()
 
+    def joint_gradient(self, basis):
+        """The joint angle per column of ``basis`` (full coordinates of
+        the reference blade, e.g. a :class:`rotorlag.rotor.system.
+        BladeLinear`'s), by central differences about the trim."""
+        ref = self.reference
+        data, current = ref.mbs.systemData, exu.ConfigurationType.Current
+        saved = data.GetODE2Coordinates(configuration=current)
+        step = 1e-7
+        out = np.empty(basis.shape[1])
+        try:
+            for j, column in enumerate(basis.T):
+                angles = []
+                for sign in (1.0, -1.0):
+                    data.SetODE2Coordinates(list(
+                        self.trim_coordinates + sign * step * column),
+                        configuration=current)
+                    angles.append(ref.root.angle(ref))
+                out[j] = (angles[0] - angles[1]) / (2 * step)
+        finally:
+            data.SetODE2Coordinates(saved, configuration=current)
+        return out
+
+    def set_whirl(self, system, mode, joint_amplitude):
+        """The initial state of a whirl: ``mode`` (a :class:`rotorlag.
+        rotor.stability.RotorMode` of the multiblade ``system`` of this
+        rotor's blade, e.g. :func:`rotorlag.rotor.amplitude.whirl_at`'s)
+        at t = 0, scaled so that each blade's joint moves with
+        ``joint_amplitude`` [rad] at the whirl's rotating-frame frequency
+        ``|Omega - w|``: with the cyclic shapes ``v_c``, ``v_s`` that
+        component's complex amplitude is ``J (v_c + i v_s) / 2`` (``J``
+        the joint angle per blade coordinate); the other, at ``Omega +
+        w``, is smaller and comes with it."""
+        blade = system.blades[0]
+        if blade.basis is None or blade.basis.shape[0] != self.block:
+            raise ValueError("the whirl's blade is not this rotor's blade "
+                             "(its basis has another size)")
+        n, v, s = system.n, np.asarray(mode.shape), mode.eigenvalue
+        names = [name for name, _, _ in multiblade_harmonics(self.n_blades)]
+        cos, sin = (v[names.index(h) * n:(names.index(h) + 1) * n]
+                    for h in ("1c", "1s"))
+        if s.imag < 0:
+            v, s = v.conj(), s.conjugate()
+        gradient = self.joint_gradient(blade.basis)
+        primary = abs(gradient @ (cos + 1j * sin)) / 2
+        v = v * (joint_amplitude / primary)
+        q = system.transformation(0.0) @ v.real
+        q_t = (system.transformation(0.0) @ (s * v).real
+               + self.rotor_speed * system.transformation(0.0, 1) @ v.real)
+        blades = [self.trim_coordinates + blade.basis @ q[k * n:(k + 1) * n]
+                  for k in range(self.n_blades)]
+        rates = [blade.basis @ q_t[k * n:(k + 1) * n]
+                 for k in range(self.n_blades)]
+        self.set_state(blades, hub=q[-2:], hub_velocity=q_t[-2:],
+                       blade_velocities=rates)
+
     # Integration -------------------------------------------------------
     def _tip(self, q):
         """(N,) tip-node lag and flap displacements from the trim."""
@@ -519,14 +576,24 @@ class RotorTimeDomain:
 
     def simulate(self, end_time, step=None, steps_per_revolution=200,
                  spectral_radius=0.9, tolerance=DYNAMIC_TOLERANCE,
-                 sparse=True):
+                 sparse=True, initial_accelerations=True):
         """Integrate from the state set by :meth:`set_state` for
         ``end_time`` [s] (``step`` [s], default a revolution over
-        ``steps_per_revolution``); returns a :class:`TimeDomainResult`."""
+        ``steps_per_revolution``); returns a :class:`TimeDomainResult`.
+
+        ``initial_accelerations``: Exudyn's initial accelerations
+        (generalized-alpha's ``computeInitialAccelerations``). From a
+        start away from the equilibrium (blades deflected) Newton's first
+        step then fails (measured: Lin in vacuo, a cyclic 10 N tip force's
+        deflection, 35 steps a revolution; it converges at 400): start
+        such states with False, the accelerations zero, an error of the
+        first step alone that the integrator's damping removes."""
         if step is None:
             step = 2 * math.pi / self.rotor_speed / steps_per_revolution
         ss = self.settings(end_time, step, spectral_radius, tolerance,
                            sparse)
+        ss.timeIntegration.generalizedAlpha.computeInitialAccelerations = \
+            bool(initial_accelerations)
         self.record = []
         self._store(0.0)
         start = time.perf_counter()
@@ -581,6 +648,33 @@ def growth_rate(t, x, frequency=None, order=8, start=0.0, decimate=1):
     else:
         pole = cand[np.argmax(cand.real)]
     return pole, s, amps
+
+
+def sinusoid(t, x, frequency):
+    """The least-squares sinusoid ``c + A sin(w t + phi)`` of ``x(t)``,
+    ``w`` refined from ``frequency`` [rad/s] (Gauss-Newton on all four):
+    (A, w)."""
+    t, x = np.asarray(t, float), np.asarray(x, float)
+
+    def residual(p):
+        return p[0] + p[1] * np.sin(p[3] * t) + p[2] * np.cos(p[3] * t) - x
+
+    basis = np.column_stack([np.ones_like(t), np.sin(frequency * t),
+                             np.cos(frequency * t)])
+    start = np.linalg.lstsq(basis, x, rcond=None)[0]
+    fit = scipy.optimize.least_squares(residual, [*start, frequency],
+                                       x_scale="jac")
+    return float(math.hypot(fit.x[1], fit.x[2])), float(abs(fit.x[3]))
+
+
+def peak_frequency(t, x):
+    """The frequency [rad/s] of the largest peak of ``x(t)``'s spectrum
+    (uniform samples; Hann window, 16 times zero-padded)."""
+    t, x = np.asarray(t, float), np.asarray(x, float)
+    n = len(x)
+    spectrum = np.abs(np.fft.rfft((x - x.mean()) * np.hanning(n), 16 * n))
+    return float(2 * math.pi * np.fft.rfftfreq(16 * n, t[1] - t[0])[
+        np.argmax(spectrum[1:]) + 1])
 
 
 def envelope_rate(t, x, start=0.0):
