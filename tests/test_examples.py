@@ -313,3 +313,20 @@ def test_notebook_ground_resonance_physics(executed):
     lo, hi = map(float, re.search(r"Lin\s+.*unstable (\S+)-(\S+) rad/s",
                                   text).groups())
     assert lo < 44.4 < hi
+
+
+def test_notebook_limit_cycles_physics(executed):
+    """Notebook 09: at 36 rad/s the map has a stable cycle near 0.0117 deg
+    in the body x mode and an unstable one above it, and the time domain
+    started at 1.5 and 0.6 times the stable one ends within 15 % of it (as
+    tests/test_limit_cycle.py)."""
+    text = "".join(printed(executed["09_limit_cycles.ipynb"]))
+    stable = float(re.search(r"36\.0 rad/s: stable\s+cycle at (\S+) deg",
+                             text).group(1))
+    assert stable == pytest.approx(0.01174, rel=0.01)
+    assert re.search(r"36\.0 rad/s: unstable cycle at \S+ deg", text)
+    ends = [float(re.search(r"(\S+) deg per second", line).group(1))
+            for line in text.splitlines() if line.startswith("from ")]
+    assert len(ends) == 2
+    for end in ends:
+        assert end == pytest.approx(stable, rel=0.15)

@@ -90,11 +90,12 @@ class StabilityMap:
     info: dict = field(default_factory=dict)
 
     def limit_cycles(self):
-        """The limit cycles (module docstring): ``{omega_rad_s,
+        """The limit cycles (module docstring): ``{omega_rad_s, refined,
         joint_amplitude_deg, amplitude_m, stable, frequency_rad_s, mode,
         stiffness_nm_per_rad, damping_nms_per_rad}``, the amplitude in
         joint and tip terms, the critical mode's fixed-frame frequency and
-        name, and the equivalent joint there."""
+        name, and the equivalent joint there; ``refined`` False where the
+        root could not be bracketed (the grid's crossing, interpolated)."""
         return list(self.cycles)
 
     def plot(self, path=None, runs=()):
@@ -275,25 +276,37 @@ class _Rotor:
         return (dataclasses.replace(worst, mode=named, tip=float(tip)),
                 [p.mode.eigenvalue for p in points])
 
-    def limit_cycle(self, low, high, whirls, stable):
+    def limit_cycle(self, low, high, whirls, grid):
         """The limit cycle between the axis amplitudes ``low`` and
         ``high`` where the least-stable real part changes sign: Brent's
         root of the real part over the log of the amplitude (to
         :data:`CYCLE_TOLERANCE` of it), every evaluation from the whirls
-        ``whirls`` at ``low``."""
+        ``whirls`` at ``low``; ``grid``: the map's real parts at the two
+        (where the whirls followed from ``low`` do not change sign between
+        them, the grid's crossing interpolated, ``refined`` False)."""
         found = {}
 
         def real_part(x):
             found[x] = self.evaluate(math.exp(x), whirls)[0]
             return found[x].mode.eigenvalue.real
 
-        x = scipy.optimize.brentq(real_part, math.log(low), math.log(high),
-                                  xtol=CYCLE_TOLERANCE)
+        ends = real_part(math.log(low)), real_part(math.log(high))
+        if (ends[0] > 0) != (ends[1] > 0):
+            x = scipy.optimize.brentq(real_part, math.log(low),
+                                      math.log(high), xtol=CYCLE_TOLERANCE)
+        else:
+            # followed from ``low``'s whirls the crossing is not between
+            # the two (the grid's ``high`` followed another branch): the
+            # grid's crossing, interpolated
+            x = math.log(low) + grid[0] / (grid[0] - grid[1]) * (
+                math.log(high) - math.log(low))
         p = found[x] if x in found else self.evaluate(math.exp(x),
                                                       whirls)[0]
-        return {"omega_rad_s": float(self.omega), "joint_amplitude_deg":
+        return {"omega_rad_s": float(self.omega),
+                "refined": (ends[0] > 0) != (ends[1] > 0),
+                "joint_amplitude_deg":
                 math.degrees(p.joint), "amplitude_m": p.tip, "stable":
-                bool(stable), "frequency_rad_s": abs(p.mode.eigenvalue.imag),
+                bool(grid[0] > 0), "frequency_rad_s": abs(p.mode.eigenvalue.imag),
                 "mode": p.mode.name, "stiffness_nm_per_rad": p.equivalent.k_eq,
                 "damping_nms_per_rad": p.damping}
 
@@ -337,8 +350,8 @@ def _map(rotor, omegas, axis, collective, support, progress):
             joint[i, j], tip[i, j] = p.joint, p.tip
         for j in range(len(axis) - 1):
             if (real[i, j] > 0) != (real[i, j + 1] > 0):
-                cycles.append(rotor.limit_cycle(axis[j], axis[j + 1],
-                                                starts[j], real[i, j] > 0))
+                cycles.append(rotor.limit_cycle(
+                    axis[j], axis[j + 1], starts[j], real[i, j:j + 2]))
         if progress is not None:
             progress(i + 1, len(omegas))
     if not rotor.free:
