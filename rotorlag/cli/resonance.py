@@ -102,10 +102,7 @@ def run(args):
         raise UsageError("--disturbance: only with the map (--amplitudes or "
                          "--joint-amplitudes) and --time-domain")
     if args.time_domain is not None:
-        if not 0.5 <= args.time_domain <= 60:
-            raise UsageError(f"--time-domain {args.time_domain:g}: give 0.5 "
-                             f"to 60 s (about 5 s of computing a simulated "
-                             f"second)")
+        _check_seconds(args.time_domain, 5)
         from rotorlag.physics.aero import AeroSettings
         from rotorlag.rotor.time_domain import time_domain_check
         air = (AeroSettings() if not args.no_aero and blade.aero is not None
@@ -153,6 +150,14 @@ def run(args):
     return 0
 
 
+def _check_seconds(seconds, cost):
+    """``--time-domain``: 0.5 to 60 s (``cost``: seconds of computing a
+    simulated second, for the message)."""
+    if not 0.5 <= seconds <= 60:
+        raise UsageError(f"--time-domain {seconds:g}: give 0.5 to 60 s "
+                         f"(about {cost} s of computing a simulated second)")
+
+
 def _map(args, blade, config, support, omegas, dissimilar, method):
     """``--joint-amplitudes`` or ``--amplitudes``: the amplitude-dependent
     stability map and its limit cycles (isotropic rotors, Coleman), and
@@ -190,10 +195,7 @@ def _map(args, blade, config, support, omegas, dissimilar, method):
         if not all(0 < a <= 10 for a in starts):
             raise UsageError(f"--disturbance {args.disturbance}: give "
                              f"joint amplitudes above 0 and up to 10 deg")
-        if not 0.5 <= args.time_domain <= 60:
-            raise UsageError(f"--time-domain {args.time_domain:g}: give 0.5 "
-                             f"to 60 s (about 3 s of computing a simulated "
-                             f"second)")
+        _check_seconds(args.time_domain, 3)
     collective = math.radians(args.collective)
     result = stability_map(blade, config, support, omegas,
                            collective=collective, aero=not args.no_aero,

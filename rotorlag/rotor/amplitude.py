@@ -12,22 +12,23 @@ w_f|`` in its rotating frame, ``w_f`` the fixed-frame frequency of the
 whirl, so the damper is ``c_eq = k_loss / w_r``: ``w_r`` is iterated with
 the mode until the fixed-frame frequency changes by less than 1e-6 of
 itself (at most :data:`FREQUENCY_PASSES` passes). A damper tuned to one
-mode's frequency is wrong for the others, so each of the tangent's
-:data:`WHIRLS` least-stable modes (the body modes and the regressing lag
-near resonance) is followed over the amplitudes with its own damper, and
-the map takes the least stable of them: the default rotor's unstable
-limit cycle at 36 rad/s is in the body y mode (15.2 rad/s) while its
-stable one is in the body x mode (12.8 rad/s); with body x's damper for
-both, the body y mode's friction damping was 11 % low. With a tip amplitude instead, the
-joint amplitude at each pass is the one whose single-blade lag mode
-(with that equivalent joint, at ``w_r``) has that tip lead.
+mode's frequency is wrong for the others, so the :data:`WHIRLS` least
+stable of the tangent's modes that move the hub (:func:`_whirls`: the
+body modes and the regressing lag) are each followed over the amplitudes
+with their own damper, and the map takes the least stable of them. The
+default rotor's stable limit cycle at 36 rad/s is in the body x mode
+(12.77 rad/s), its unstable one in the body y mode (15.29 rad/s); with
+body x's damper for both, body y's friction damping was 11 % low. With a
+tip amplitude instead, the joint amplitude at each pass is the one whose
+single-blade lag mode (with that equivalent joint, at ``w_r``) has that
+tip lead.
 
 The least-stable real part over speed and amplitude is the stability
 map. Along the amplitude, where it changes sign between two amplitudes
 of the map, there is a limit cycle: its amplitude is the real part's root
 (Brent's method on the log of the amplitude, not the linear
 interpolation between the two, which misplaced the default rotor's
-stable cycle by 40 %), stable where the real part falls with the
+stable cycle by 41 %), stable where the real part falls with the
 amplitude (a larger cycle decays back), unstable where it rises.
 
 On a configuration without a free joint (Lin, Lin2, a locked joint) the
@@ -227,15 +228,12 @@ class _Rotor:
         return RotorSystem([blade_linear] * self.n_blades, *self.matrices,
                            self.omega)
 
-    def modes(self, system, named=True):
-        return coleman_modes(system, named)
-
     def at(self, omega):
         """Trim and linearize at ``omega``: the tangent's least-stable
         mode, and its whirls (the eigenvalues to follow)."""
         self.omega = omega
         system = self.system(self.blade.at(omega))
-        modes = self.modes(system)
+        modes = coleman_modes(system)
         whirls = sorted(_whirls(modes, system),
                         key=lambda m: -m.eigenvalue.real)[:WHIRLS]
         return (max(modes, key=lambda m: m.eigenvalue.real),
@@ -254,7 +252,7 @@ class _Rotor:
             c = eq.loss_stiffness / w_r
             system = self.system(eq_blade.with_joint(eq.k_eq, c))
             previous = whirl
-            mode = min(self.modes(system, named=False),
+            mode = min(coleman_modes(system, named=False),
                        key=lambda m: abs(m.eigenvalue - previous))
             whirl = mode.eigenvalue
             if abs(abs(whirl.imag) - abs(previous.imag)) <= 1e-6 * abs(
@@ -291,7 +289,8 @@ class _Rotor:
             return found[x].mode.eigenvalue.real
 
         ends = real_part(math.log(low)), real_part(math.log(high))
-        if (ends[0] > 0) != (ends[1] > 0):
+        refined = (ends[0] > 0) != (ends[1] > 0)
+        if refined:
             x = scipy.optimize.brentq(real_part, math.log(low),
                                       math.log(high), xtol=CYCLE_TOLERANCE)
         else:
@@ -302,12 +301,12 @@ class _Rotor:
                 math.log(high) - math.log(low))
         p = found[x] if x in found else self.evaluate(math.exp(x),
                                                       whirls)[0]
-        return {"omega_rad_s": float(self.omega),
-                "refined": (ends[0] > 0) != (ends[1] > 0),
-                "joint_amplitude_deg":
-                math.degrees(p.joint), "amplitude_m": p.tip, "stable":
-                bool(grid[0] > 0), "frequency_rad_s": abs(p.mode.eigenvalue.imag),
-                "mode": p.mode.name, "stiffness_nm_per_rad": p.equivalent.k_eq,
+        return {"omega_rad_s": float(self.omega), "refined": refined,
+                "joint_amplitude_deg": math.degrees(p.joint),
+                "amplitude_m": p.tip, "stable": bool(grid[0] > 0),
+                "frequency_rad_s": abs(p.mode.eigenvalue.imag),
+                "mode": p.mode.name,
+                "stiffness_nm_per_rad": p.equivalent.k_eq,
                 "damping_nms_per_rad": p.damping}
 
 
@@ -338,7 +337,8 @@ def _map(rotor, omegas, axis, collective, support, progress):
     for i, omega in enumerate(omegas):
         worst, whirls = rotor.at(omega)
         if not rotor.free:
-            real[i], freq[i] = worst.eigenvalue.real, abs(worst.eigenvalue.imag)
+            real[i] = worst.eigenvalue.real
+            freq[i] = abs(worst.eigenvalue.imag)
             continue
         starts = []
         for j, amplitude in enumerate(axis):
@@ -425,8 +425,9 @@ def limit_cycle_run(blade, config, support, omega, joint_amplitude, seconds,
     the hub's larger in-plane motion likewise from ``w_f``. Returns a dict:
     ``time_s`` (window centres), ``joint_amplitude_deg`` (the blades'
     mean per window), ``joint_frequency_rad_s`` and ``hub_frequency_rad_s``
-    (last window), ``start_joint_amplitude_deg``, the predicted ``whirl`` (``frequency_rad_s``,
-    ``mode``, ``max_real_part_per_s``) and ``wall_time_s``."""
+    (last window), ``start_joint_amplitude_deg``, the predicted ``whirl``
+    (``frequency_rad_s``, ``mode``, ``max_real_part_per_s``) and
+    ``wall_time_s``."""
     from rotorlag.rotor.time_domain import RotorTimeDomain, sinusoid
     point = whirl_at(blade, config, support, omega, joint_amplitude,
                      collective, aero, n_elements)
