@@ -1,6 +1,7 @@
 """Amplitude-dependent ground resonance (rotorlag/rotor/amplitude.py): the
 blades' joints replaced by their equivalent springs and dampers at the
 whirl's joint amplitude, in the multiblade analysis (issue 24, item 2)."""
+import dataclasses
 import math
 
 import numpy as np
@@ -54,22 +55,24 @@ def test_vanishing_amplitude_is_the_stuck_rotor(blade, configs, support,
 
 def test_friction_makes_stability_amplitude_dependent(mod_map):
     """The default Mod on the skid gear at 8 deg (measured, a regression
-    of the describing-function map; the time domain's check is in
-    tests/test_limit_cycle.py): unstable while the sliders stick, stable
-    once they slide (a stable limit cycle at 0.01174 deg joint, 3.26 mm
-    tip, in the body x mode), unstable again above 0.1079 deg at 36 rad/s
-    (an unstable limit cycle in the body y mode: the friction's loss
-    stiffness falls as 1/a while the joint softens). The cycles are the
-    real part's roots, not the grid's interpolation (which put the stable
-    one at 0.0165 deg)."""
+    of the describing-function map; the time domain's checks are in
+    tests/test_limit_cycle.py): at 36 rad/s unstable while the sliders
+    stick, stable once they slide (a stable limit cycle at 0.01168 deg
+    joint, 3.25 mm tip, in the body x mode), unstable again above
+    0.05513 deg (body y: the slipping joint softens and tunes the lag to
+    the body), bounded again at 0.2552 deg (the friction's loss
+    stiffness rises once the spring's soft region is crossed) and
+    unstable above 0.796 deg (it falls as 1/a). The cycles are the real
+    part's roots, not the grid's interpolation (which put the first at
+    0.0165 deg)."""
     cycles = mod_map.limit_cycles()
     at36 = [c for c in cycles if c["omega_rad_s"] == 36.0]
-    assert [c["stable"] for c in at36] == [True, False]
-    assert [c["mode"] for c in at36] == ["body x", "body y"]
-    assert at36[0]["joint_amplitude_deg"] == pytest.approx(0.01174, rel=1e-3)
-    assert at36[1]["joint_amplitude_deg"] == pytest.approx(0.1079, rel=1e-3)
-    assert at36[0]["amplitude_m"] == pytest.approx(0.003261, rel=1e-3)
-    assert at36[0]["frequency_rad_s"] == pytest.approx(12.771, rel=1e-4)
+    assert [c["stable"] for c in at36] == [True, False, True, False]
+    assert [c["mode"] for c in at36] == ["body x"] + ["body y"] * 3
+    assert [c["joint_amplitude_deg"] for c in at36] == pytest.approx(
+        [0.01168, 0.05513, 0.2552, 0.7958], rel=1e-3)
+    assert at36[0]["amplitude_m"] == pytest.approx(0.003251, rel=1e-3)
+    assert at36[0]["frequency_rad_s"] == pytest.approx(12.7616, rel=1e-4)
     at42 = [c for c in cycles if c["omega_rad_s"] == 42.0]
     assert [c["stable"] for c in at42] == [True]
     assert mod_map.to_dict()["limit_cycles"] == cycles
@@ -149,6 +152,44 @@ def test_equivalent_joint_is_the_rank_one_update(blade, configs):
         assert np.abs(a - b).max() <= tol * np.abs(b).max(), name
 
 
+def test_reduced_blade_follows_a_slipping_joint(blade, configs):
+    """The map's reduced blade (the stuck blade's basis and the static
+    deflection under a joint torque) has the full model's lag eigenvalue (the joint
+    receptance's, :class:`rotorlag.analysis.backbone.LagSystem`) at every
+    joint stiffness from stuck to free (measured 3e-5 at most:
+    1e-4); the stuck basis alone puts it 3 % high at 95 kN m/rad and 48 %
+    at 0 (asserted > 1 %: the case this test exists for)."""
+    from rotorlag.physics.aero import AeroSettings
+    from rotorlag.rotor.amplitude import _EquivalentBlade
+    eq = _EquivalentBlade(blade, configs["Mod"], THETA, AeroSettings(), 9, 6)
+    eq.at(36.0)
+    stuck = eq.equivalent(1e-7, 20.0).k_eq
+    s = complex(0.0, 23.0)
+    for k in (stuck, 9.5e4, 3e4, 1.0):
+        s = eq.lag.eigen(k, 0.0, s)[0]
+        reduced = eq.with_joint(k, 0.0)
+        assert abs(_nearest(reduced, s) - s) <= 1e-4 * abs(s)
+        if k < 1e5:
+            old = slice(0, reduced.mass.shape[0] - 1)
+            alone = dataclasses.replace(
+                reduced, mass=reduced.mass[old, old],
+                damping=reduced.damping[old, old],
+                stiffness=reduced.stiffness[old, old])
+            assert abs(_nearest(alone, s) - s) > 1e-2 * abs(s)
+
+
+def _nearest(blade_linear, s):
+    """The eigenvalue of a single blade's ``M s^2 + D s + K`` nearest
+    ``s``."""
+    m, d, k = (blade_linear.mass, blade_linear.damping,
+               blade_linear.stiffness)
+    n = m.shape[0]
+    a = np.block([[np.zeros((n, n)), np.eye(n)],
+                  [-np.linalg.solve(m, k), -np.linalg.solve(m, d)]])
+    values = np.linalg.eigvals(a)
+    return values[np.argmin(np.abs(values - s))]
+
+
 def test_resonance_command_map(capsys):
     """``rotorlag resonance --joint-amplitudes``: the map's JSON with the
     limit cycles (the same numbers as the library's at 36 rad/s), and the
@@ -161,9 +202,10 @@ def test_resonance_command_map(capsys):
                  "0.0001,0.01,0.03,0.1,0.3,1", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert len(data["max_real_part_per_s"][0]) == 6
-    assert [c["stable"] for c in data["limit_cycles"]] == [True, False]
+    assert [c["stable"] for c in data["limit_cycles"]] == [True, False,
+                                                           True, False]
     assert data["limit_cycles"][1]["joint_amplitude_deg"] == pytest.approx(
-        0.1079, rel=1e-3)
+        0.05513, rel=1e-3)
     for bad, said in ((["--method", "floquet"], "isotropic"),
                       (["--amplitudes", "0.01"], "not both"),
                       (["--time-domain", "2"], "--disturbance"),

@@ -5,14 +5,12 @@ Iwan sliders) on the hub, started in the map's whirl
 (:func:`rotorlag.rotor.amplitude.limit_cycle_run`, 35 steps a
 revolution, about 3 s of computing a simulated second).
 
-Tolerances: 15 % in amplitude and 3 % in frequency (issue 24). Measured
-at 36 and 42 rad/s with the shipped slip torques and twice them: the time
-domain's cycle is 7.7 to 8.5 % below the describing function's (not
-identified; a candidate is the joint motion's second, off-resonant
-component at Omega + w_f in the anisotropic gear's elliptic whirl, which
-the single-harmonic balance leaves out), its hub frequency 0.05 to 0.3 %
-below. The unstable cycles
-of the map (the body y branch) are not confirmed: docs/resonance.md."""
+Tolerances: 15 % in amplitude and 3 % in frequency (issue 24). The
+measured differences are in docs/resonance.md ("Amplitude-dependent
+stability"): the time domain's stable cycles end 7 to 9 % below the
+describing function's, their hub frequency within 0.3 %; from below the
+unstable cycle at 36 rad/s the whirl decays, from above it grows.
+"""
 import math
 
 import pytest
@@ -39,13 +37,12 @@ def cycle_of(blade, config, support, omega):
 
 
 @pytest.mark.parametrize("omega, friction, start", [
-    (36.0, 1.0, 1.5), (36.0, 1.0, 0.6), (42.0, 1.0, 1.5),
+    (36.0, 1.0, 1.5), (42.0, 1.0, 1.5),
     (36.0, 2.0, 1.5), (42.0, 2.0, 1.5)])
 def test_time_domain_settles_on_the_describing_function_cycle(
         blade, configs, support, omega, friction, start):
-    """Started at ``start`` times the map's stable cycle (above: it
-    decays; 0.6, in the sticking range, where the rotor is unstable: it
-    grows), the rotor's joint amplitude ends within 15 % of the cycle's,
+    """Started at ``start`` times the map's stable cycle (above it: it
+    decays), the rotor's joint amplitude ends within 15 % of the cycle's,
     the hub's frequency within 3 % of the mode's; the amplitude moved
     toward the cycle from the start."""
     config = configs["Mod"]
@@ -64,3 +61,33 @@ def test_time_domain_settles_on_the_describing_function_cycle(
     start_deg = run["start_joint_amplitude_deg"]
     assert abs(end - cycle["joint_amplitude_deg"]) < 0.5 * abs(
         start_deg - cycle["joint_amplitude_deg"])
+
+
+@pytest.mark.parametrize("start", [0.7, 1.3])
+def test_unstable_cycle_separates_decay_from_growth(blade, configs, support,
+                                                    start):
+    """At 36 rad/s the map's body y whirl is unstable above a cycle at
+    0.0551 deg (the slipping joint tunes the lag to the body) and stable
+    again at 0.255 deg. Started in it at 0.7 times the cycle the rotor's
+    joint amplitude falls in the first second and ends below half the
+    cycle (measured
+    0.0325, 0.0190, 0.0054, 0.0052 deg: the body y whirl dies and the
+    body x one grows toward its own small cycle); at 1.3 times it rises
+    each second to 1.5 times the cycle and more (measured 0.084 to 0.129
+    deg, on to the large cycle)."""
+    m = stability_map(blade, configs["Mod"], support, [36.0],
+                      [math.radians(a) for a in (0.002, 0.008, 0.03, 0.1,
+                                                 0.4)], THETA)
+    (cycle,) = [c for c in m.limit_cycles() if not c["stable"]]
+    assert cycle["mode"] == "body y"
+    a = math.radians(cycle["joint_amplitude_deg"])
+    run = limit_cycle_run(blade, configs["Mod"], support, 36.0, a, SECONDS,
+                          THETA, start=start * a, windows=4)
+    amplitude = run["joint_amplitude_deg"]
+    steps = [b - a for a, b in zip(amplitude, amplitude[1:])]
+    if start < 1.0:
+        assert steps[0] < 0.0
+        assert amplitude[-1] < 0.5 * cycle["joint_amplitude_deg"]
+    else:
+        assert min(steps) > 0.0
+        assert amplitude[-1] > 1.5 * cycle["joint_amplitude_deg"]

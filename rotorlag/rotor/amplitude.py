@@ -129,7 +129,16 @@ class _EquivalentBlade:
     the stiffness and damping of the model and of its twin alike (the
     airload parts do not change): the blade is linearized at each speed
     with the joint at 0 and at 1 N m/rad, and every equivalent joint is
-    the rank-one update of the first by their difference."""
+    the rank-one update of the first by their difference.
+
+    The reduced basis is the tangent's (sliders stuck) with the blade's
+    static deflection under a joint torque with the joint's spring at 0
+    (:func:`_joint_mode`): the stuck blade's modes alone cannot rotate the
+    blade about a slipping joint, and put the default blade's lag
+    frequency at 36 rad/s 3 % high at ``k`` = 95 kN m/rad (the sliders
+    slipping at 0.1 deg) and 48 % high at 0 (the full model's 20.70 and
+    12.71 rad/s); with the added vector the lag eigenvalue is the full
+    model's to 3e-5 from stuck to free (tests/test_amplitude.py)."""
 
     def __init__(self, blade, config, collective, aero, n_elements, n_modes):
         self.linearizer = Linearizer(blade, config, collective, aero,
@@ -138,15 +147,22 @@ class _EquivalentBlade:
     def at(self, omega):
         """Trim at ``omega``; the tangent blade (the basis of the others),
         the trim angle and the blade's static restoring of the joint."""
-        tangent = self.linearizer.at(omega)
-        model = self.linearizer.model
+        lin = self.linearizer
+        tangent = lin.at(omega)
+        model = lin.model
         self.tangent = tangent
         if model.root.free_joint:
             self.bias = model.root.angle(model)
             self.lag = LagSystem(model)
+            self.tangent = dataclasses.replace(
+                tangent, names=tangent.names + ["lag1"],
+                basis=np.hstack([tangent.basis,
+                                 _joint_mode(self.lag, tangent.basis)]))
+            self.tangent = linearized_blade(model, lin.vacuum, lin.n_modes,
+                                            self.tangent)
             self.free = self._linearized(0.0)
             self.joint = self._linearized(1.0).stiffness - self.free.stiffness
-        return tangent
+        return self.tangent
 
     def _linearized(self, stiffness):
         lin = self.linearizer
@@ -189,6 +205,21 @@ class _EquivalentBlade:
         the equivalent joint ``eq`` at the frequency ``w_r`` [rad/s]."""
         return self.lag.eigen(eq.k_eq, eq.loss_stiffness / w_r,
                               complex(0.0, w_r))[2]
+
+
+def _joint_mode(lag, basis):
+    """The blade's static deflection under a joint torque with the joint's
+    spring at 0 (``K0^-1 g``, ``lag`` a :class:`rotorlag.analysis.
+    backbone.LagSystem`), made mass-orthogonal to ``basis`` (full
+    coordinates) and of unit modal mass, in full coordinates: the
+    coordinate that the stuck blade's basis lacks (:class:`
+    _EquivalentBlade`)."""
+    free = lag.base
+    m = 0.5 * (free.mass + free.mass.T)
+    shape = np.linalg.solve(free.stiffness, lag.g)[:, None]
+    z = free.null_space.T @ basis
+    shape = shape - z @ np.linalg.solve(z.T @ m @ z, z.T @ m @ shape)
+    return free.null_space @ (shape / math.sqrt((shape.T @ m @ shape).item()))
 
 
 @dataclass
