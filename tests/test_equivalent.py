@@ -155,3 +155,32 @@ def test_equivalent_command(capsys, tmp_path):
     assert "no free lag joint" in capsys.readouterr().err
     assert main(["equivalent", "--config", "Mod", "--collective", "8",
                  "--joint-amplitudes", "20"]) == 2
+
+
+def test_equivalent_command_over_collective_and_speed(capsys, blade,
+                                                      configs):
+    """``--collective`` and ``--omega`` lists: one table of every
+    collective and speed (the collective and speed columns first), each
+    row the single point's table; JSON a list of the single points'
+    objects."""
+    from rotorlag.cli import main
+    assert main(["equivalent", "--config", "Mod", "--collective", "8,14",
+                 "--omega", "36,44.4", "--joint-amplitudes", "0.05",
+                 "--csv", "-"]) == 0
+    lines = [line.split(",") for line in capsys.readouterr().out.splitlines()
+             if not line.startswith("#")]
+    assert lines[0][:3] == ["collective_deg", "rotor_speed_rad_s",
+                            "joint_amplitude_deg"]
+    assert [(float(r[0]), float(r[1])) for r in lines[1:]] == [
+        (8, 36), (8, 44.4), (14, 36), (14, 44.4)]
+    one = equivalent_damper(blade, configs["Mod"], math.radians(14.0), 36.0,
+                            joint_amplitudes=np.radians([0.05]))
+    assert [float(v) for v in lines[3][2:8]] == pytest.approx(
+        [v[0] for v in list(one.columns().values())[:6]], rel=1e-7)
+    assert main(["equivalent", "--config", "Mod", "--collective", "8,14",
+                 "--joint-amplitudes", "0.05", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert [d["collective_deg"] for d in data] == pytest.approx([8, 14])
+    assert main(["equivalent", "--config", "Mod", "--collective", "8",
+                 "--omega", "36,0", "--joint-amplitudes", "0.05"]) == 2
+    assert "--omega 0" in capsys.readouterr().err

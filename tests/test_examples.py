@@ -317,16 +317,17 @@ def test_notebook_ground_resonance_physics(executed):
 
 def test_notebook_limit_cycles_physics(executed):
     """Notebook 09: at 36 rad/s the map has a stable cycle near 0.0117 deg
-    in the body x mode and an unstable one above it, and the time domain
-    started at 1.5 and 0.6 times the stable one ends within 15 % of it (as
-    tests/test_limit_cycle.py)."""
+    in the body x mode and an unstable one above it; the time domain
+    started at 1.5 times the stable one ends within 15 % of it, at 0.7
+    times the unstable one below half of it, at 1.3 times above 1.5 times
+    it (as tests/test_limit_cycle.py)."""
     text = "".join(printed(executed["09_limit_cycles.ipynb"]))
-    stable = float(re.search(r"36\.0 rad/s: stable\s+cycle at (\S+) deg",
-                             text).group(1))
-    assert stable == pytest.approx(0.01174, rel=0.01)
-    assert re.search(r"36\.0 rad/s: unstable cycle at \S+ deg", text)
-    ends = [float(re.search(r"(\S+) deg per second", line).group(1))
-            for line in text.splitlines() if line.startswith("from ")]
-    assert len(ends) == 2
-    for end in ends:
-        assert end == pytest.approx(stable, rel=0.15)
+    cycle = {kind: float(re.search(r"36\.0 rad/s: " + kind +
+                                   r"\s+cycle at (\S+) deg", text).group(1))
+             for kind in ("stable", "unstable")}
+    assert cycle["stable"] == pytest.approx(0.01168, rel=0.01)
+    ends = {(float(f), kind): float(end) for f, kind, end in re.findall(
+        r"from (\S+) x the (\w+) cycle.*?(\S+) deg per second", text)}
+    assert ends[1.5, "stable"] == pytest.approx(cycle["stable"], rel=0.15)
+    assert ends[0.7, "unstable"] < 0.5 * cycle["unstable"]
+    assert ends[1.3, "unstable"] > 1.5 * cycle["unstable"]

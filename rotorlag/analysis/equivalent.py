@@ -85,18 +85,32 @@ class EquivalentDamper:
     def to_csv(self):
         """The table as CSV text: ``#`` comment lines with the
         configuration, collective and rotor speed, then the columns."""
-        out = io.StringIO()
-        out.write(f"# equivalent damper of {self.config}, collective "
-                  f"{math.degrees(self.collective):g} deg, rotor speed "
-                  f"{self.rotor_speed:g} rad/s (rotorlag, docs/backbone.md)"
-                  f"\n")
-        writer = csv.writer(out, lineterminator="\n")
-        columns = self.columns()
-        writer.writerow(COLUMNS)
-        for row in zip(*columns.values()):
+        return table_csv([self])
+
+
+def table_csv(dampers):
+    """CSV text of :class:`EquivalentDamper` tables of one configuration
+    (e.g. :func:`equivalent_map`'s, over collective and rotor speed): a
+    ``#`` comment line, then the columns, the collective and rotor speed
+    first where there is more than one table."""
+    several = len(dampers) > 1
+    out = io.StringIO()
+    first = dampers[0]
+    where = ("over collective and rotor speed" if several else
+             f"collective {math.degrees(first.collective):g} deg, rotor "
+             f"speed {first.rotor_speed:g} rad/s")
+    out.write(f"# equivalent damper of {first.config}, {where} (rotorlag, "
+              f"docs/backbone.md)\n")
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow((("collective_deg", "rotor_speed_rad_s") if several
+                     else ()) + COLUMNS)
+    for d in dampers:
+        lead = ([math.degrees(d.collective), d.rotor_speed] if several
+                else [])
+        for row in zip(*d.columns().values()):
             writer.writerow(["" if not math.isfinite(v) else f"{v:.8g}"
-                             for v in row])
-        return out.getvalue()
+                             for v in lead + list(row)])
+    return out.getvalue()
 
 
 def equivalent_damper(blade, config, collective, rotor_speed=None,
@@ -124,3 +138,21 @@ def equivalent_damper(blade, config, collective, rotor_speed=None,
         loss_stiffness=loss, damping=loss / w,
         frequency_hz=result.frequency_hz,
         damping_ratio=result.damping_ratio, sticking=result.sticking)
+
+
+def equivalent_map(blade, config, collectives, rotor_speeds, amplitudes=None,
+                   joint_amplitudes=None, n_elements=9, progress=None):
+    """The :class:`EquivalentDamper` of ``config`` at every collective
+    [rad] and rotor speed [rad/s] (collective first: a list, speed
+    varying fastest) over the same amplitudes: the operating-state
+    dependent linear model of the attachment as a map."""
+    out = []
+    total = len(collectives) * len(rotor_speeds)
+    for theta in collectives:
+        for omega in rotor_speeds:
+            out.append(equivalent_damper(blade, config, theta, omega,
+                                         amplitudes, joint_amplitudes,
+                                         n_elements))
+            if progress is not None:
+                progress(len(out), total)
+    return out
