@@ -454,14 +454,17 @@ def plot_stability_map(result, path=None, runs=()):
         ax.plot(c["omega_rad_s"], value, "o", ms=7, mec="k",
                 mfc="k" if c["stable"] else "w")
     for run in runs:
-        a = run["joint_amplitude_deg"]
         if by_tip:
-            continue           # runs are in joint terms
-        ax.annotate("", (run["omega_rad_s"], a[-1]),
-                    (run["omega_rad_s"], run["start_joint_amplitude_deg"]),
+            start, end = (1e3 * run["start_amplitude_m"],
+                          1e3 * run["amplitude_m"][-1])
+        else:
+            start, end = (run["start_joint_amplitude_deg"],
+                          run["joint_amplitude_deg"][-1])
+        ax.annotate("", (run["omega_rad_s"], end),
+                    (run["omega_rad_s"], start),
                     arrowprops=dict(arrowstyle="->", color="tab:green",
                                     lw=1.8))
-        ax.plot(run["omega_rad_s"], a[-1], "s", color="tab:green", ms=6)
+        ax.plot(run["omega_rad_s"], end, "s", color="tab:green", ms=6)
     ax.set_yscale("log")
     ax.set_xlabel("rotor speed $\\Omega$ [rad/s]")
     ax.set_ylabel("tip lead amplitude [mm]" if by_tip

@@ -217,3 +217,31 @@ def test_resonance_command_map(capsys):
     assert main(["resonance", "--support", "skid", "--omega", "36",
                  "--disturbance", "0.01"]) == 2
     assert "only with the map" in capsys.readouterr().err
+
+
+def test_resonance_command_time_domain_in_tip_terms(capsys, tmp_path):
+    """``--amplitudes`` with ``--disturbance`` in metres: the rotor starts
+    with the given tip lead (the joint amplitude whose single-blade lag
+    mode has it, to the conversion's 1e-4), the run is reported in tip
+    and joint terms and drawn on the tip-axis figure; a joint-sized
+    disturbance in metres is refused."""
+    import json
+
+    from rotorlag.cli import main
+    figure = tmp_path / "map.png"
+    assert main(["resonance", "--support", "skid", "--config", "Mod",
+                 "--omega", "36", "--amplitudes", "0.002,0.005,0.01",
+                 "--time-domain", "1", "--disturbance", "0.005", "--json",
+                 "--plot", str(figure)]) == 0
+    data = json.loads(capsys.readouterr().out)
+    (run,) = data["time_domain"]
+    assert run["start_amplitude_m"] == pytest.approx(0.005, rel=1e-3)
+    column = data["amplitude_m"][0].index(0.005)
+    assert run["start_joint_amplitude_deg"] == pytest.approx(
+        data["joint_amplitude_deg"][0][column], rel=1e-3)
+    assert len(run["amplitude_m"]) == len(run["joint_amplitude_deg"]) == 2
+    assert figure.stat().st_size > 0
+    assert main(["resonance", "--support", "skid", "--config", "Mod",
+                 "--omega", "36", "--amplitudes", "0.005", "--time-domain",
+                 "1", "--disturbance", "2"]) == 2
+    assert "up to 0.5 m" in capsys.readouterr().err

@@ -52,10 +52,11 @@ def add_parser(sub):
     p.add_argument("--amplitudes", metavar="M,...",
                    help="the amplitude-dependent map over these tip lead "
                         "amplitudes of the blade's lag mode [m] instead")
-    p.add_argument("--disturbance", metavar="DEG,...",
+    p.add_argument("--disturbance", metavar="DEG,...|M,...",
                    help="with the map and --time-domain: start the full "
                         "nonlinear rotor in the map's least-stable whirl "
-                        "with these joint amplitudes [deg] at each "
+                        "with these joint amplitudes [deg] (tip lead "
+                        "amplitudes [m] with --amplitudes) at each "
                         "--omega, and report where the amplitude goes")
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", metavar="FILE",
@@ -192,18 +193,25 @@ def _map(args, blade, config, support, omegas, dissimilar, method):
     starts = []
     if args.disturbance:
         starts = parse_list(args.disturbance, "--disturbance")
-        if not all(0 < a <= 10 for a in starts):
+        if args.amplitudes and not all(0 < a <= 0.5 for a in starts):
+            raise UsageError(f"--disturbance {args.disturbance}: with "
+                             f"--amplitudes give tip amplitudes above 0 and "
+                             f"up to 0.5 m")
+        if not args.amplitudes and not all(0 < a <= 10 for a in starts):
             raise UsageError(f"--disturbance {args.disturbance}: give "
                              f"joint amplitudes above 0 and up to 10 deg")
         _check_seconds(args.time_domain, 3)
+        if not args.amplitudes:
+            starts = [math.radians(a) for a in starts]
     collective = math.radians(args.collective)
     result = stability_map(blade, config, support, omegas,
                            collective=collective, aero=not args.no_aero,
                            n_elements=args.elements, n_modes=args.modes, **kw)
-    runs = [limit_cycle_run(blade, config, support, om, math.radians(a),
+    runs = [limit_cycle_run(blade, config, support, om, a,
                             args.time_domain, collective,
                             aero=not args.no_aero, n_elements=args.elements,
-                            windows=max(2, int(round(args.time_domain))))
+                            windows=max(2, int(round(args.time_domain))),
+                            by_tip=result.by_tip)
             for om in omegas for a in starts]
     if args.plot:
         result.plot(args.plot, runs)
@@ -237,9 +245,11 @@ def _map(args, blade, config, support, omegas, dissimilar, method):
     for r in runs:
         a = r["joint_amplitude_deg"]
         print(f"  time domain at {r['omega_rad_s']:.3f} rad/s from "
-              f"{r['start_joint_amplitude_deg']:.4f} deg ({r['whirl']['mode']}"
+              f"{r['start_joint_amplitude_deg']:.4f} deg (tip "
+              f"{1e3 * r['start_amplitude_m']:.2f} mm; {r['whirl']['mode']}"
               f"; {r['wall_time_s']:.0f} s of computing): joint amplitude "
-              + " ".join(f"{v:.4f}" for v in a) + " deg at t = "
-              + " ".join(f"{t:.1f}" for t in r["time_s"]) + " s; hub at "
-              f"{r['hub_frequency_rad_s']:.3f} rad/s")
+              + " ".join(f"{v:.4f}" for v in a) + " deg (tip "
+              + " ".join(f"{1e3 * v:.2f}" for v in r["amplitude_m"])
+              + " mm) at t = " + " ".join(f"{t:.1f}" for t in r["time_s"])
+              + f" s; hub at {r['hub_frequency_rad_s']:.3f} rad/s")
     return 0

@@ -16,9 +16,9 @@ mode's frequency is wrong for the others, so the :data:`WHIRLS` least
 stable of the tangent's modes that move the hub (:func:`_whirls`: the
 body modes and the regressing lag) are each followed over the amplitudes
 with their own damper, and the map takes the least stable of them. The
-default rotor's stable limit cycle at 36 rad/s is in the body x mode
-(12.77 rad/s), its unstable one in the body y mode (15.29 rad/s); with
-body x's damper for both, body y's friction damping was 11 % low. With a
+default rotor's first (stable) limit cycle at 36 rad/s is in the body x
+mode (12.76 rad/s), its next (unstable) one in the body y mode (15.49
+rad/s), whose damper is 13 % stronger at the same loss stiffness. With a
 tip amplitude instead, the joint amplitude at each pass is the one whose
 single-blade lag mode (with that equivalent joint, at ``w_r``) has that
 tip lead.
@@ -398,28 +398,30 @@ def _map(rotor, omegas, axis, collective, support, progress):
               "frequency_passes_max": rotor.passes})
 
 
-def whirl_at(blade, config, support, omega, joint_amplitude, collective=0.0,
-             aero=True, n_elements=9, n_modes=None):
-    """The map's point at ``omega`` [rad/s] and ``joint_amplitude`` [rad]:
-    the least stable of the followed whirls (a :class:`_Point`: its mode,
-    multiblade system, equivalent joint and damper), for a time-domain
-    start in it (:meth:`rotorlag.rotor.time_domain.RotorTimeDomain.
-    set_whirl`). The whirls are followed from the tangent's over
-    amplitudes rising by factors of 2 to ``joint_amplitude``, as in the
-    map."""
+def whirl_at(blade, config, support, omega, amplitude, collective=0.0,
+             aero=True, n_elements=9, n_modes=None, by_tip=False):
+    """The map's point at ``omega`` [rad/s] and ``amplitude`` (joint [rad],
+    or tip [m] with ``by_tip``): the least stable of the followed whirls
+    (a :class:`_Point`: its mode, multiblade system, equivalent joint and
+    damper, joint and tip amplitudes), for a time-domain start in it
+    (:meth:`rotorlag.rotor.time_domain.RotorTimeDomain.set_whirl`)."""
     rotor = _Rotor(blade, config, support, collective, aero, n_elements,
-                   n_modes, False)
+                   n_modes, by_tip)
     with one_blas_thread():
-        return _whirl_at(rotor, omega, joint_amplitude)
+        return _whirl_at(rotor, omega, amplitude)
 
 
-def _whirl_at(rotor, omega, joint_amplitude):
+def _whirl_at(rotor, omega, amplitude):
+    """The whirls followed from the tangent's over amplitudes rising by
+    factors of 2 (from 1e-5 rad or 1e-4 m, where the sliders stick) to
+    ``amplitude``, as in the map."""
     _, whirls = rotor.at(omega)
     if not rotor.free:
         raise ValueError(f"configuration '{rotor.config.name}' has no free "
                          f"joint")
-    steps = max(1, math.ceil(math.log2(joint_amplitude / 1e-5)))
-    for a in np.geomspace(1e-5, joint_amplitude, steps + 1):
+    low = 1e-4 if rotor.by_tip else 1e-5
+    steps = max(1, math.ceil(math.log2(max(amplitude / low, 2.0))))
+    for a in np.geomspace(min(low, amplitude / 2), amplitude, steps + 1):
         point, whirls = rotor.evaluate(a, whirls)
     return point
 
@@ -441,38 +443,49 @@ def _whirls(modes, system):
     return out
 
 
-def limit_cycle_run(blade, config, support, omega, joint_amplitude, seconds,
+def limit_cycle_run(blade, config, support, omega, amplitude, seconds,
                     collective=0.0, start=None, aero=True, n_elements=9,
-                    steps_per_revolution=35, windows=6):
+                    steps_per_revolution=35, windows=6, by_tip=False):
     """The full nonlinear rotor (:class:`rotorlag.rotor.time_domain.
     RotorTimeDomain`, every blade with its root model) started in the
-    map's whirl at ``omega`` [rad/s] and ``joint_amplitude`` [rad] (its
-    shape; its size ``start`` [rad], default the same), integrated for
-    ``seconds``: where the joint amplitude goes.
+    map's whirl at ``omega`` [rad/s] and ``amplitude`` (joint [rad], or
+    tip [m] with ``by_tip``; its shape; its size ``start``, in the same
+    terms, default the same), integrated for ``seconds``: where the joint
+    amplitude goes.
 
     Every blade's joint angle is fitted by a sinusoid (:func:`rotorlag.
     rotor.time_domain.sinusoid`) in ``windows`` equal windows of the
-    record, from the whirl's rotating-frame frequency ``|Omega - w_f|``;
-    the hub's larger in-plane motion likewise from ``w_f``. Returns a dict:
-    ``time_s`` (window centres), ``joint_amplitude_deg`` (the blades'
-    mean per window), ``joint_frequency_rad_s`` and ``hub_frequency_rad_s``
-    (last window), ``start_joint_amplitude_deg``, the predicted ``whirl``
-    (``frequency_rad_s``, ``mode``, ``max_real_part_per_s``) and
-    ``wall_time_s``."""
+    record, from the whirl's rotating-frame frequency ``w_r = |Omega -
+    w_f|``; the hub's larger in-plane motion likewise from ``w_f``.
+    Returns a dict: ``time_s`` (window centres), ``joint_amplitude_deg``
+    (the blades' mean per window) and ``amplitude_m`` (its tip lead: the
+    single blade's lag mode with the equivalent joint of that amplitude
+    at ``w_r``), ``joint_frequency_rad_s`` and ``hub_frequency_rad_s``
+    (last window), ``start_joint_amplitude_deg``, ``start_amplitude_m``,
+    the predicted ``whirl`` (``frequency_rad_s``, ``mode``,
+    ``max_real_part_per_s``) and ``wall_time_s``."""
     from rotorlag.rotor.time_domain import RotorTimeDomain, sinusoid
-    point = whirl_at(blade, config, support, omega, joint_amplitude,
-                     collective, aero, n_elements)
-    air = AeroSettings() if aero and blade.aero is not None else None
-    rotor = RotorTimeDomain(blade, resolved(blade, config, n_elements),
-                            support, omega, collective, n_elements, air)
-    first = [m.root.history_length() for m in rotor.models]
-    start = joint_amplitude if start is None else start
-    rotor.set_whirl(point.system, point.mode, start)
-    res = rotor.simulate(seconds, steps_per_revolution=steps_per_revolution,
-                         initial_accelerations=False)
+    rotor = _Rotor(blade, config, support, collective, aero, n_elements,
+                   None, by_tip)
+    eq_blade = rotor.blade
+    with one_blas_thread():
+        point = _whirl_at(rotor, omega, amplitude)
     w_f = abs(point.mode.eigenvalue.imag)
     w_r = abs(omega - w_f)
-    records = [m.root.records(k) for m, k in zip(rotor.models, first)]
+
+    def tip_of(a):
+        return a / eq_blade.joint_per_tip(eq_blade.equivalent(a, w_r), w_r)
+
+    start = amplitude if start is None else start
+    start = eq_blade.joint_amplitude(start, w_r) if by_tip else start
+    time_domain = RotorTimeDomain(blade, rotor.config, support, omega,
+                                  collective, n_elements, rotor.air)
+    first = [m.root.history_length() for m in time_domain.models]
+    time_domain.set_whirl(point.system, point.mode, start)
+    res = time_domain.simulate(seconds,
+                               steps_per_revolution=steps_per_revolution,
+                               initial_accelerations=False)
+    records = [m.root.records(k) for m, k in zip(time_domain.models, first)]
     edges = np.linspace(0.0, seconds, windows + 1)
     amplitude, joint_frequency = [], None
     for lo, hi in zip(edges[:-1], edges[1:]):
@@ -480,7 +493,7 @@ def limit_cycle_run(blade, config, support, omega, joint_amplitude, seconds,
         for r in records:
             keep = (r["time"] >= lo) & (r["time"] <= hi)
             fits.append(sinusoid(r["time"][keep], r["angle"][keep], w_r))
-        amplitude.append(math.degrees(np.mean([f[0] for f in fits])))
+        amplitude.append(float(np.mean([f[0] for f in fits])))
         joint_frequency = float(np.mean([f[1] for f in fits]))
     keep = res.time >= edges[-2]
     hub = res.hub[keep]
@@ -488,8 +501,10 @@ def limit_cycle_run(blade, config, support, omega, joint_amplitude, seconds,
     _, hub_frequency = sinusoid(res.time[keep], hub[:, axis], w_f)
     return {"omega_rad_s": float(omega),
             "start_joint_amplitude_deg": math.degrees(start),
+            "start_amplitude_m": tip_of(start),
             "time_s": (0.5 * (edges[:-1] + edges[1:])).tolist(),
-            "joint_amplitude_deg": amplitude,
+            "joint_amplitude_deg": [math.degrees(a) for a in amplitude],
+            "amplitude_m": [tip_of(a) for a in amplitude],
             "joint_frequency_rad_s": joint_frequency,
             "hub_frequency_rad_s": hub_frequency,
             "whirl": {"frequency_rad_s": w_f, "mode": point.mode.name,
