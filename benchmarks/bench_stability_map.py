@@ -53,8 +53,8 @@ def main():
     seconds = 2.0 if args.quick else 6.0
     start = time.perf_counter()
     run = limit_cycle_run(blade, config, support, 36.0,
-                          math.radians(0.01174), seconds, theta,
-                          start=math.radians(0.0176))
+                          math.radians(0.01168), seconds, theta,
+                          start=math.radians(0.0175))
     total = time.perf_counter() - start
     print(f"time-domain limit cycle, 4 blades, {seconds:g} s at 35 steps a "
           f"revolution: {total:.1f} s in all (aim < 300 s), of which "

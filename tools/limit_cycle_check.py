@@ -7,13 +7,12 @@ joint amplitude, integrated, and the joint amplitude printed per second.
         [--friction 1,2] [--collective 8] [--factors 0.6,1.5]
         [--seconds 6] [--steps 35]
 
-Measured (issue 24's note; 6 s at 35 steps a revolution, 20 s of
-computing each): the stable cycles at 36 and 42 rad/s with the shipped
-slip torques and twice them end 7.7 to 8.5 % below the describing
-function's, the hub frequency 0.05 to 0.3 % below; the unstable cycle at
-36 rad/s (body y, 0.108 deg; 0.052 deg with half the slip torques) is not
-confirmed: the rotor grows from 0.7 times it, at a hub frequency 4 %
-above the map's.
+Measured (issue 24's note, docs/resonance.md; 6 s at 35 steps a
+revolution, about 25 s of computing each): the stable cycles at 36 and 42
+rad/s with the shipped slip torques and twice them end 6.6 to 7.8 % below
+the describing function's, the hub frequency within 0.2 %; below the
+unstable cycles at 36 rad/s (body y, 0.0551 deg; 0.113 deg with twice the
+slip torques) the whirl decays, above them it grows.
 """
 import argparse
 import math
