@@ -154,12 +154,12 @@ class _EquivalentBlade:
         if model.root.free_joint:
             self.bias = model.root.angle(model)
             self.lag = LagSystem(model)
-            self.tangent = dataclasses.replace(
+            like = dataclasses.replace(
                 tangent, names=tangent.names + ["lag1"],
                 basis=np.hstack([tangent.basis,
                                  _joint_mode(self.lag, tangent.basis)]))
             self.tangent = linearized_blade(model, lin.vacuum, lin.n_modes,
-                                            self.tangent)
+                                            like)
             self.free = self._linearized(0.0)
             self.joint = self._linearized(1.0).stiffness - self.free.stiffness
         return self.tangent
@@ -487,13 +487,13 @@ def limit_cycle_run(blade, config, support, omega, amplitude, seconds,
                                initial_accelerations=False)
     records = [m.root.records(k) for m, k in zip(time_domain.models, first)]
     edges = np.linspace(0.0, seconds, windows + 1)
-    amplitude, joint_frequency = [], None
+    joint, joint_frequency = [], None
     for lo, hi in zip(edges[:-1], edges[1:]):
         fits = []
         for r in records:
             keep = (r["time"] >= lo) & (r["time"] <= hi)
             fits.append(sinusoid(r["time"][keep], r["angle"][keep], w_r))
-        amplitude.append(float(np.mean([f[0] for f in fits])))
+        joint.append(float(np.mean([f[0] for f in fits])))
         joint_frequency = float(np.mean([f[1] for f in fits]))
     keep = res.time >= edges[-2]
     hub = res.hub[keep]
@@ -503,8 +503,8 @@ def limit_cycle_run(blade, config, support, omega, amplitude, seconds,
             "start_joint_amplitude_deg": math.degrees(start),
             "start_amplitude_m": tip_of(start),
             "time_s": (0.5 * (edges[:-1] + edges[1:])).tolist(),
-            "joint_amplitude_deg": [math.degrees(a) for a in amplitude],
-            "amplitude_m": [tip_of(a) for a in amplitude],
+            "joint_amplitude_deg": [math.degrees(a) for a in joint],
+            "amplitude_m": [tip_of(a) for a in joint],
             "joint_frequency_rad_s": joint_frequency,
             "hub_frequency_rad_s": hub_frequency,
             "whirl": {"frequency_rad_s": w_f, "mode": point.mode.name,
