@@ -7,8 +7,8 @@ revolution, about 3 s of computing a simulated second).
 
 Tolerances: 15 % in amplitude and 3 % in frequency (issue 24). The
 measured differences are in docs/resonance.md ("Amplitude-dependent
-stability"): the time domain's stable cycles end 7 to 9 % below the
-describing function's, their hub frequency within 0.3 %; from below the
+stability"): the time domain's stable cycles end 6.5 to 8 % below the
+describing function's, their hub frequency within 0.2 %; from below the
 unstable cycle at 36 rad/s the whirl decays, from above it grows.
 """
 import math
@@ -70,11 +70,10 @@ def test_unstable_cycle_separates_decay_from_growth(blade, configs, support,
     0.0551 deg (the slipping joint tunes the lag to the body) and stable
     again at 0.255 deg. Started in it at 0.7 times the cycle the rotor's
     joint amplitude falls in the first second and ends below half the
-    cycle (measured
-    0.0325, 0.0190, 0.0054, 0.0052 deg: the body y whirl dies and the
-    body x one grows toward its own small cycle); at 1.3 times it rises
-    each second to 1.5 times the cycle and more (measured 0.084 to 0.129
-    deg, on to the large cycle)."""
+    cycle (measured 0.0325, 0.0189, 0.0053, 0.0052 deg: the body y whirl
+    dies and the body x one grows toward its own small cycle); at 1.3
+    times it rises each second, to 1.5 times the cycle and more (measured
+    0.084 to 0.129 deg, on to the large cycle)."""
     m = stability_map(blade, configs["Mod"], support, [36.0],
                       [math.radians(a) for a in (0.002, 0.008, 0.03, 0.1,
                                                  0.4)], THETA)
@@ -84,7 +83,7 @@ def test_unstable_cycle_separates_decay_from_growth(blade, configs, support,
     run = limit_cycle_run(blade, configs["Mod"], support, 36.0, a, SECONDS,
                           THETA, start=start * a, windows=4)
     amplitude = run["joint_amplitude_deg"]
-    steps = [b - a for a, b in zip(amplitude, amplitude[1:])]
+    steps = [y - x for x, y in zip(amplitude, amplitude[1:])]
     if start < 1.0:
         assert steps[0] < 0.0
         assert amplitude[-1] < 0.5 * cycle["joint_amplitude_deg"]
