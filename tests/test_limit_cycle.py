@@ -19,7 +19,10 @@ from rotorlag.inputs.support import load_support
 from rotorlag.rotor.amplitude import limit_cycle_run, stability_map
 
 THETA = math.radians(8.0)
-SECONDS = 4.0
+#: Simulated seconds: a stable cycle is reached in 2 s from 1.5 times it
+#: (docs/resonance.md's 6 s records), the unstable cycle's growth and
+#: decay are clear after 3 to 4 s.
+SETTLE, SEPARATE = 3.0, 4.0
 
 
 @pytest.fixture(scope="module")
@@ -50,8 +53,8 @@ def test_time_domain_settles_on_the_describing_function_cycle(
         config = config.friction_scaled(friction)
     cycle = cycle_of(blade, config, support, omega)
     a = math.radians(cycle["joint_amplitude_deg"])
-    run = limit_cycle_run(blade, config, support, omega, a, SECONDS, THETA,
-                          start=start * a, windows=4)
+    run = limit_cycle_run(blade, config, support, omega, a, SETTLE, THETA,
+                          start=start * a, windows=3)
     end = run["joint_amplitude_deg"][-1]
     assert end == pytest.approx(cycle["joint_amplitude_deg"], rel=0.15)
     assert run["hub_frequency_rad_s"] == pytest.approx(
@@ -80,7 +83,7 @@ def test_unstable_cycle_separates_decay_from_growth(blade, configs, support,
     (cycle,) = [c for c in m.limit_cycles() if not c["stable"]]
     assert cycle["mode"] == "body y"
     a = math.radians(cycle["joint_amplitude_deg"])
-    run = limit_cycle_run(blade, configs["Mod"], support, 36.0, a, SECONDS,
+    run = limit_cycle_run(blade, configs["Mod"], support, 36.0, a, SEPARATE,
                           THETA, start=start * a, windows=4)
     amplitude = run["joint_amplitude_deg"]
     steps = [y - x for x, y in zip(amplitude, amplitude[1:])]
