@@ -31,9 +31,8 @@ import numpy as np
 from rotorlag.inputs.blade import default_blade
 from rotorlag.inputs.configurations import get_configuration
 from rotorlag.inputs.support import load_support
-from rotorlag.physics.linear import one_blas_thread
-from rotorlag.rotor.amplitude import _Rotor, _whirl_at, stability_map
-from rotorlag.rotor.time_domain import RotorTimeDomain, sinusoid
+from rotorlag.rotor.amplitude import stability_map, whirl_run
+from rotorlag.rotor.time_domain import sinusoid
 
 
 def peaks(t, x, share=0.1, count=8):
@@ -78,26 +77,19 @@ def main():
         [0.002, 0.008, 0.03, 0.06]), theta)
     cycle = [c for c in m.limit_cycles() if c["stable"]][0]
     a = math.radians(cycle["joint_amplitude_deg"])
-    rotor = _Rotor(blade, config, support, theta, True, 9, None, False)
-    with one_blas_thread():
-        point = _whirl_at(rotor, args.omega, a)
-    w_r = args.omega - abs(point.mode.eigenvalue.imag)
-    td = RotorTimeDomain(blade, rotor.config, support, args.omega, theta, 9,
-                         rotor.air)
-    first = [model.root.history_length() for model in td.models]
-    td.set_whirl(point.system, point.mode, args.start * a)
-    td.simulate(args.seconds, steps_per_revolution=args.steps,
-                initial_accelerations=False)
+    run = whirl_run(blade, config, support, args.omega, a, args.seconds,
+                    theta, start=args.start * a,
+                    steps_per_revolution=args.steps)
+    w_r = run.frequency
     print(f"{args.omega:g} rad/s: describing function's stable cycle "
           f"{cycle['joint_amplitude_deg']:.5f} deg at w_r {w_r:.3f} rad/s")
-    for k, (model, start) in enumerate(zip(td.models, first)):
-        r = model.root.records(start)
+    for k, (model, r) in enumerate(zip(run.models, run.records)):
         keep = r["time"] >= args.seconds - args.window
         t, x = r["time"][keep], r["angle"][keep]
         amplitude, w = sinusoid(t, x, w_r)
         work = r["work"][keep].sum(axis=1)
         power = (work[-1] - work[0]) / (t[-1] - t[0])
-        eq = rotor.blade.equivalent(amplitude, w)
+        eq = run.blade.equivalent(amplitude, w)
         single = 0.5 * eq.loss_stiffness * amplitude**2 * w
         basis = np.column_stack([np.ones_like(t), np.sin(w * t),
                                  np.cos(w * t)])

@@ -398,19 +398,6 @@ def _map(rotor, omegas, axis, collective, support, progress):
               "frequency_passes_max": rotor.passes})
 
 
-def whirl_at(blade, config, support, omega, amplitude, collective=0.0,
-             aero=True, n_elements=9, n_modes=None, by_tip=False):
-    """The map's point at ``omega`` [rad/s] and ``amplitude`` (joint [rad],
-    or tip [m] with ``by_tip``): the least stable of the followed whirls
-    (a :class:`_Point`: its mode, multiblade system, equivalent joint and
-    damper, joint and tip amplitudes), for a time-domain start in it
-    (:meth:`rotorlag.rotor.time_domain.RotorTimeDomain.set_whirl`)."""
-    rotor = _Rotor(blade, config, support, collective, aero, n_elements,
-                   n_modes, by_tip)
-    with one_blas_thread():
-        return _whirl_at(rotor, omega, amplitude)
-
-
 def _whirl_at(rotor, omega, amplitude):
     """The whirls followed from the tangent's over amplitudes rising by
     factors of 2 (from 1e-5 rad or 1e-4 m, where the sliders stick) to
@@ -443,41 +430,44 @@ def _whirls(modes, system):
     return out
 
 
-def limit_cycle_run(blade, config, support, omega, amplitude, seconds,
-                    collective=0.0, start=None, aero=True, n_elements=9,
-                    steps_per_revolution=35, windows=6, by_tip=False):
+@dataclass
+class WhirlRun:
+    """The full nonlinear rotor started in the map's whirl and integrated
+    (:func:`whirl_run`)."""
+
+    point: _Point                      # the map's whirl it started in
+    frequency: float                   # w_r = |Omega - w_f| [rad/s]
+    start: float                       # the joint amplitude [rad]
+    result: object                     # its TimeDomainResult
+    models: list                       # the blades' models
+    records: list                      # their roots' records from t = 0
+    blade: _EquivalentBlade            # the map's blade (its joint's DF)
+
+    def tip(self, joint):
+        """The tip lead amplitude [m] of the joint amplitude ``joint``
+        [rad]: the single blade's lag mode with the equivalent joint of
+        that amplitude at ``w_r``."""
+        eq = self.blade.equivalent(joint, self.frequency)
+        return joint / self.blade.joint_per_tip(eq, self.frequency)
+
+
+def whirl_run(blade, config, support, omega, amplitude, seconds,
+              collective=0.0, start=None, aero=True, n_elements=9,
+              steps_per_revolution=35, by_tip=False):
     """The full nonlinear rotor (:class:`rotorlag.rotor.time_domain.
     RotorTimeDomain`, every blade with its root model) started in the
     map's whirl at ``omega`` [rad/s] and ``amplitude`` (joint [rad], or
     tip [m] with ``by_tip``; its shape; its size ``start``, in the same
-    terms, default the same), integrated for ``seconds``: where the joint
-    amplitude goes.
-
-    Every blade's joint angle is fitted by a sinusoid (:func:`rotorlag.
-    rotor.time_domain.sinusoid`) in ``windows`` equal windows of the
-    record, from the whirl's rotating-frame frequency ``w_r = |Omega -
-    w_f|``; the hub's larger in-plane motion likewise from ``w_f``.
-    Returns a dict: ``time_s`` (window centres), ``joint_amplitude_deg``
-    (the blades' mean per window) and ``amplitude_m`` (its tip lead: the
-    single blade's lag mode with the equivalent joint of that amplitude
-    at ``w_r``), ``joint_frequency_rad_s`` and ``hub_frequency_rad_s``
-    (last window), ``start_joint_amplitude_deg``, ``start_amplitude_m``,
-    the predicted ``whirl`` (``frequency_rad_s``, ``mode``,
-    ``max_real_part_per_s``) and ``wall_time_s``."""
-    from rotorlag.rotor.time_domain import RotorTimeDomain, sinusoid
+    terms, default the same), integrated for ``seconds``: a
+    :class:`WhirlRun`."""
+    from rotorlag.rotor.time_domain import RotorTimeDomain
     rotor = _Rotor(blade, config, support, collective, aero, n_elements,
                    None, by_tip)
-    eq_blade = rotor.blade
     with one_blas_thread():
         point = _whirl_at(rotor, omega, amplitude)
-    w_f = abs(point.mode.eigenvalue.imag)
-    w_r = abs(omega - w_f)
-
-    def tip_of(a):
-        return a / eq_blade.joint_per_tip(eq_blade.equivalent(a, w_r), w_r)
-
+    w_r = abs(omega - abs(point.mode.eigenvalue.imag))
     start = amplitude if start is None else start
-    start = eq_blade.joint_amplitude(start, w_r) if by_tip else start
+    start = rotor.blade.joint_amplitude(start, w_r) if by_tip else start
     time_domain = RotorTimeDomain(blade, rotor.config, support, omega,
                                   collective, n_elements, rotor.air)
     first = [m.root.history_length() for m in time_domain.models]
@@ -485,12 +475,39 @@ def limit_cycle_run(blade, config, support, omega, amplitude, seconds,
     res = time_domain.simulate(seconds,
                                steps_per_revolution=steps_per_revolution,
                                initial_accelerations=False)
-    records = [m.root.records(k) for m, k in zip(time_domain.models, first)]
+    return WhirlRun(point, w_r, start, res, time_domain.models,
+                    [m.root.records(k)
+                     for m, k in zip(time_domain.models, first)],
+                    rotor.blade)
+
+
+def limit_cycle_run(blade, config, support, omega, amplitude, seconds,
+                    collective=0.0, start=None, aero=True, n_elements=9,
+                    steps_per_revolution=35, windows=6, by_tip=False):
+    """Where the joint amplitude of the :func:`whirl_run` (the same
+    arguments) goes.
+
+    Every blade's joint angle is fitted by a sinusoid (:func:`rotorlag.
+    rotor.time_domain.sinusoid`) in ``windows`` equal windows of the
+    record, from the whirl's rotating-frame frequency ``w_r = |Omega -
+    w_f|``; the hub's larger in-plane motion likewise from ``w_f``.
+    Returns a dict: ``time_s`` (window centres), ``joint_amplitude_deg``
+    (the blades' mean per window) and ``amplitude_m`` (its tip lead,
+    :meth:`WhirlRun.tip`), ``joint_frequency_rad_s`` and
+    ``hub_frequency_rad_s`` (last window), ``start_joint_amplitude_deg``,
+    ``start_amplitude_m``, the predicted ``whirl`` (``frequency_rad_s``,
+    ``mode``, ``max_real_part_per_s``) and ``wall_time_s``."""
+    from rotorlag.rotor.time_domain import sinusoid
+    run = whirl_run(blade, config, support, omega, amplitude, seconds,
+                    collective, start, aero, n_elements,
+                    steps_per_revolution, by_tip)
+    mode, w_r, res = run.point.mode, run.frequency, run.result
+    w_f = abs(mode.eigenvalue.imag)
     edges = np.linspace(0.0, seconds, windows + 1)
     joint, joint_frequency = [], None
     for lo, hi in zip(edges[:-1], edges[1:]):
         fits = []
-        for r in records:
+        for r in run.records:
             keep = (r["time"] >= lo) & (r["time"] <= hi)
             fits.append(sinusoid(r["time"][keep], r["angle"][keep], w_r))
         joint.append(float(np.mean([f[0] for f in fits])))
@@ -500,13 +517,13 @@ def limit_cycle_run(blade, config, support, omega, amplitude, seconds,
     axis = int(np.argmax(np.ptp(hub, axis=0)))
     _, hub_frequency = sinusoid(res.time[keep], hub[:, axis], w_f)
     return {"omega_rad_s": float(omega),
-            "start_joint_amplitude_deg": math.degrees(start),
-            "start_amplitude_m": tip_of(start),
+            "start_joint_amplitude_deg": math.degrees(run.start),
+            "start_amplitude_m": run.tip(run.start),
             "time_s": (0.5 * (edges[:-1] + edges[1:])).tolist(),
             "joint_amplitude_deg": [math.degrees(a) for a in joint],
-            "amplitude_m": [tip_of(a) for a in joint],
+            "amplitude_m": [run.tip(a) for a in joint],
             "joint_frequency_rad_s": joint_frequency,
             "hub_frequency_rad_s": hub_frequency,
-            "whirl": {"frequency_rad_s": w_f, "mode": point.mode.name,
-                      "max_real_part_per_s": point.mode.eigenvalue.real},
+            "whirl": {"frequency_rad_s": w_f, "mode": mode.name,
+                      "max_real_part_per_s": mode.eigenvalue.real},
             "wall_time_s": res.wall_time}

@@ -494,7 +494,8 @@ class RotorTimeDomain:
     def set_whirl(self, system, mode, joint_amplitude):
         """The initial state of a whirl: ``mode`` (a :class:`rotorlag.
         rotor.stability.RotorMode` of the multiblade ``system`` of this
-        rotor's blade, e.g. :func:`rotorlag.rotor.amplitude.whirl_at`'s)
+        rotor's blade, e.g. the map's, :func:`rotorlag.rotor.amplitude.
+        whirl_run`)
         at t = 0, scaled so that each blade's joint moves with
         ``joint_amplitude`` [rad] at the whirl's rotating-frame frequency
         ``|Omega - w|``: with the cyclic shapes ``v_c``, ``v_s`` that
@@ -665,16 +666,6 @@ def sinusoid(t, x, frequency):
     fit = scipy.optimize.least_squares(residual, [*start, frequency],
                                        x_scale="jac")
     return float(math.hypot(fit.x[1], fit.x[2])), float(abs(fit.x[3]))
-
-
-def peak_frequency(t, x):
-    """The frequency [rad/s] of the largest peak of ``x(t)``'s spectrum
-    (uniform samples; Hann window, 16 times zero-padded)."""
-    t, x = np.asarray(t, float), np.asarray(x, float)
-    n = len(x)
-    spectrum = np.abs(np.fft.rfft((x - x.mean()) * np.hanning(n), 16 * n))
-    return float(2 * math.pi * np.fft.rfftfreq(16 * n, t[1] - t[0])[
-        np.argmax(spectrum[1:]) + 1])
 
 
 def envelope_rate(t, x, start=0.0):
