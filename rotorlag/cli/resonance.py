@@ -159,6 +159,21 @@ def _check_seconds(seconds, cost):
                          f"(about {cost} s of computing a simulated second)")
 
 
+def _amplitudes(text, option, by_tip):
+    """``option``'s amplitudes: tip leads [m], above 0 and up to 0.5 m
+    (``by_tip``), or joint amplitudes [deg], above 0 and up to the
+    backbone's largest, returned in radians."""
+    from rotorlag.analysis.backbone import MAX_JOINT_AMPLITUDE
+    values = np.asarray(parse_list(text, option))
+    top, unit = ((0.5, "m") if by_tip
+                 else (math.degrees(MAX_JOINT_AMPLITUDE), "deg"))
+    if not np.all((values > 0) & (values <= top)):
+        raise UsageError(f"{option} {text}: give "
+                         f"{'tip' if by_tip else 'joint'} amplitudes above "
+                         f"0 and up to {top:g} {unit}")
+    return values if by_tip else np.radians(values)
+
+
 def _map(args, blade, config, support, omegas, dissimilar, method):
     """``--joint-amplitudes`` or ``--amplitudes``: the amplitude-dependent
     stability map and its limit cycles (isotropic rotors, Coleman), and
@@ -176,33 +191,17 @@ def _map(args, blade, config, support, omegas, dissimilar, method):
     if (args.time_domain is None) != (args.disturbance is None):
         raise UsageError("the map's time domain needs both --time-domain "
                          "SECONDS and --disturbance DEG,...")
-    if args.amplitudes:
-        tips = np.asarray(parse_list(args.amplitudes, "--amplitudes"))
-        if not np.all(tips > 0) or not np.all(tips <= 0.5):
-            raise UsageError(f"--amplitudes {args.amplitudes}: give tip "
-                             f"amplitudes above 0 and up to 0.5 m")
-        kw = {"tip_amplitudes": tips}
+    by_tip = bool(args.amplitudes)
+    if by_tip:
+        kw = {"tip_amplitudes": _amplitudes(args.amplitudes, "--amplitudes",
+                                            by_tip)}
     else:
-        amplitudes = np.radians(parse_list(args.joint_amplitudes,
-                                           "--joint-amplitudes"))
-        if not np.all(amplitudes > 0) or not np.all(
-                amplitudes <= math.radians(10.0)):
-            raise UsageError(f"--joint-amplitudes {args.joint_amplitudes}: "
-                             f"give positive amplitudes up to 10 deg")
-        kw = {"joint_amplitudes": amplitudes}
+        kw = {"joint_amplitudes": _amplitudes(
+            args.joint_amplitudes, "--joint-amplitudes", by_tip)}
     starts = []
     if args.disturbance:
-        starts = parse_list(args.disturbance, "--disturbance")
-        if args.amplitudes and not all(0 < a <= 0.5 for a in starts):
-            raise UsageError(f"--disturbance {args.disturbance}: with "
-                             f"--amplitudes give tip amplitudes above 0 and "
-                             f"up to 0.5 m")
-        if not args.amplitudes and not all(0 < a <= 10 for a in starts):
-            raise UsageError(f"--disturbance {args.disturbance}: give "
-                             f"joint amplitudes above 0 and up to 10 deg")
+        starts = _amplitudes(args.disturbance, "--disturbance", by_tip)
         _check_seconds(args.time_domain, 3)
-        if not args.amplitudes:
-            starts = [math.radians(a) for a in starts]
     collective = math.radians(args.collective)
     result = stability_map(blade, config, support, omegas,
                            collective=collective, aero=not args.no_aero,
